@@ -1,0 +1,187 @@
+// Copyright (c) 2026 DeformableSurface contributors.
+#ifndef CGAL_DEFORMABLE_SURFACE_IMAGE_FIELD_3_H
+#define CGAL_DEFORMABLE_SURFACE_IMAGE_FIELD_3_H
+
+/// \file image_field_3.h
+/// `Image_field_3`: a 3D gray-level image as a scalar field in world coordinates.
+
+#include <DeformableSurface/internal/checks.h>
+#include <DeformableSurface/internal/regular_grid.h>
+
+#include <CGAL/Image_3.h>
+
+#include <array>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Deformable_surface {
+
+/*!
+  \ingroup PkgDeformableSurfaceFields
+  \cgalModels `ScalarField_3`
+
+  A 3D image as a scalar field: voxel `(i, j, k)` sits at `origin + (i vx, j vy, k vz)`, CGAL's
+  `Image_3` convention, and every position, sigma and gradient is in world units.
+
+  - `value(p)` interpolates the voxels trilinearly;
+  - `gradient(p)` interpolates trilinearly the central-difference gradients of the voxels
+    (one-sided differences on the border voxels);
+  - **outside the image** (beyond the box spanned by the voxel positions) the field is extended by
+    the value of the closest point of the box: `value(p) = value(closest point)`, and `gradient(p)`
+    has no component along an axis on which `p` is outside (the gradient of that extension).
+
+  The derived fields `gaussian_smoothed()`, `edge_stopping()` and `potential()` are new images on
+  the same grid. The voxels are stored as `double`.
+
+  \tparam GeomTraits a model of `Kernel`.
+*/
+template <class GeomTraits>
+class Image_field_3
+{
+public:
+  /// \name Types
+  /// @{
+  using Geom_traits = GeomTraits;
+  using FT = typename GeomTraits::FT;
+  using Point_3 = typename GeomTraits::Point_3;
+  using Vector_3 = typename GeomTraits::Vector_3;
+  /// @}
+
+  /// \name Construction
+  /// @{
+
+  /// Copies the voxels of `image` (any word type; the first component of a vector image).
+  /// \throws std::invalid_argument if `image` holds no data or has a non-positive voxel size.
+  explicit Image_field_3(const CGAL::Image_3& image)
+  {
+    constexpr const char* where = "Image_field_3";
+    if(!image.is_valid() || image.size() == 0)
+      internal::throw_invalid_argument(where, "the image is empty");
+    const std::size_t nx = image.xdim(), ny = image.ydim(), nz = image.zdim();
+    std::vector<double> values(nx * ny * nz);
+    std::size_t l = 0;
+    for(std::size_t k = 0; k < nz; ++k)
+      for(std::size_t j = 0; j < ny; ++j)
+        for(std::size_t i = 0; i < nx; ++i)
+          values[l++] = double(image.value(i, j, k));
+    grid_ = Grid({nx, ny, nz}, {image.vx(), image.vy(), image.vz()},
+                 {double(image.tx()), double(image.ty()), double(image.tz())}, std::move(values), where);
+  }
+
+  /// Builds the image from `values` in x-fastest order (`values[i + nx (j + ny k)]` is voxel
+  /// `(i, j, k)`), with voxel size `spacing` and the position `origin` of voxel `(0, 0, 0)`.
+  /// \throws std::invalid_argument on a zero dimension, a non-positive spacing, a size mismatch
+  /// or a value that is not finite.
+  Image_field_3(const std::array<std::size_t, 3>& dims, const std::array<double, 3>& spacing,
+                const Point_3& origin, std::vector<double> values)
+    : grid_(dims, spacing, to_coords(origin), std::move(values), "Image_field_3")
+  {}
+
+  /// Reads an image file that `CGAL::Image_3` reads (`.inr`, `.inr.gz`, ...).
+  /// \throws std::runtime_error naming the file when it cannot be read.
+  static Image_field_3 read(const std::string& filename)
+  {
+    CGAL::Image_3 image;
+    if(!image.read(filename))
+      throw std::runtime_error("Image_field_3::read: cannot read the image '" + filename + "'");
+    return Image_field_3(image);
+  }
+
+  /// Samples `field.value(p)` (a model of `ScalarField_3`, or any object with `value(Point_3)`)
+  /// at the voxel positions of a `dims` grid with voxel size `spacing` starting at `origin`.
+  template <class ScalarField>
+  static Image_field_3 sample(const ScalarField& field, const std::array<std::size_t, 3>& dims,
+                              const std::array<double, 3>& spacing, const Point_3& origin)
+  {
+    std::vector<double> values;
+    values.reserve(dims[0] * dims[1] * dims[2]);
+    for(std::size_t k = 0; k < dims[2]; ++k)
+      for(std::size_t j = 0; j < dims[1]; ++j)
+        for(std::size_t i = 0; i < dims[0]; ++i)
+          values.push_back(CGAL::to_double(field.value(
+            Point_3(origin.x() + double(i) * spacing[0], origin.y() + double(j) * spacing[1],
+                    origin.z() + double(k) * spacing[2]))));
+    return Image_field_3(dims, spacing, origin, std::move(values));
+  }
+  /// @}
+
+  /// \name Grid
+  /// @{
+  /// The number of voxels along x, y and z.
+  const std::array<std::size_t, 3>& dimensions() const { return grid_.dims(); }
+  /// The voxel size along x, y and z.
+  const std::array<double, 3>& spacing() const { return grid_.spacing(); }
+  /// The position of voxel `(0, 0, 0)`.
+  Point_3 origin() const { return Point_3(grid_.origin()[0], grid_.origin()[1], grid_.origin()[2]); }
+  /// The position of voxel `(i, j, k)`.
+  Point_3 voxel_position(std::size_t i, std::size_t j, std::size_t k) const
+  {
+    const auto& o = grid_.origin();
+    const auto& s = grid_.spacing();
+    return Point_3(o[0] + double(i) * s[0], o[1] + double(j) * s[1], o[2] + double(k) * s[2]);
+  }
+  /// The value of voxel `(i, j, k)`. \pre `i, j, k` within `dimensions()`.
+  double voxel(std::size_t i, std::size_t j, std::size_t k) const { return grid_.at({i, j, k}); }
+  /// The voxel values in x-fastest order.
+  const std::vector<double>& voxels() const { return grid_.values(); }
+  /// Whether `p` lies in the box spanned by the voxel positions.
+  bool contains(const Point_3& p) const { return grid_.contains(to_coords(p)); }
+  /// @}
+
+  /// \name Field
+  /// @{
+  /// The trilinear interpolation of the voxels at `p` (see the class documentation outside the image).
+  FT value(const Point_3& p) const { return FT(grid_.value(to_coords(p))); }
+  /// The gradient at `p` in world units (see the class documentation).
+  Vector_3 gradient(const Point_3& p) const
+  {
+    const auto g = grid_.gradient(to_coords(p));
+    return Vector_3(g[0], g[1], g[2]);
+  }
+  /// @}
+
+  /// \name Derived fields
+  /// @{
+  /// The image convolved with a Gaussian of standard deviation `sigma` (world units; 0 copies), the
+  /// kernel truncated at 3 sigma, the border voxels replicated.
+  /// \throws std::invalid_argument if `sigma` is negative or not finite.
+  Image_field_3 gaussian_smoothed(double sigma) const
+  {
+    internal::check_non_negative(sigma, "Image_field_3::gaussian_smoothed", "sigma");
+    return Image_field_3(grid_.gaussian_smoothed(sigma));
+  }
+
+  /// The edge-stopping field `g = 1 / (1 + |grad(G_sigma * I)|^2 / lambda^2)`, sampled at the voxels:
+  /// near 1 where the smoothed image is flat, small on its edges.
+  /// \throws std::invalid_argument if `sigma < 0` or `lambda <= 0`.
+  Image_field_3 edge_stopping(double sigma, double lambda = 1) const
+  {
+    return Image_field_3(internal::edge_stopping_grid(grid_, sigma, lambda, "Image_field_3::edge_stopping"));
+  }
+
+  /// The potential `P = -c |grad(G_sigma * I)|`, sampled at the voxels: lowest on the edges.
+  /// \throws std::invalid_argument if `sigma < 0` or `c` is not finite.
+  Image_field_3 potential(double sigma, double c = 1) const
+  {
+    return Image_field_3(internal::potential_grid(grid_, sigma, c, "Image_field_3::potential"));
+  }
+  /// @}
+
+private:
+  using Grid = internal::Regular_grid<3>;
+  explicit Image_field_3(Grid grid) : grid_(std::move(grid)) {}
+  static std::array<double, 3> to_coords(const Point_3& p)
+  {
+    return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  }
+  Grid grid_;
+};
+
+} // namespace Deformable_surface
+} // namespace CGAL
+
+#endif

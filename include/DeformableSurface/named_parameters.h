@@ -1,0 +1,71 @@
+// Copyright (c) 2026 DeformableSurface contributors.
+#ifndef CGAL_DEFORMABLE_SURFACE_NAMED_PARAMETERS_H
+#define CGAL_DEFORMABLE_SURFACE_NAMED_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+/// \file named_parameters.h
+/// The package's own named parameters.
+
+namespace CGAL {
+namespace Deformable_surface {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal_np {
+#define CGAL_DS_NAMED_PARAMETER_TAG(TAG, NAME) enum TAG { NAME };
+CGAL_DS_NAMED_PARAMETER_TAG(number_of_neighbors_t, number_of_neighbors)
+#undef CGAL_DS_NAMED_PARAMETER_TAG
+} // namespace internal_np
+/// \endcond
+
+/*!
+  \ingroup PkgDeformableSurfaceRef
+
+  Named parameters of the package, mixing with CGAL's own.
+
+  CGAL 5.5 cannot add member functions to `CGAL::Named_function_parameters`, so every
+  parameter of this namespace has two overloads: one that starts a pack,
+  `DS::parameters::number_of_neighbors(8)`, and one that appends to an existing pack,
+  `DS::parameters::number_of_neighbors(8, CGAL::parameters::point_map(pm))`. The result is a
+  `CGAL::Named_function_parameters`, so CGAL's parameters can be chained after it:
+  `DS::parameters::number_of_neighbors(8).point_map(pm)`.
+
+  The functions of CGAL's `parameters` namespace that read packs (`get_parameter`,
+  `choose_parameter`, `default_values`) are re-exported here.
+*/
+namespace parameters {
+
+using CGAL::parameters::choose_parameter;
+using CGAL::parameters::default_values;
+using CGAL::parameters::get_parameter;
+using CGAL::parameters::is_default_parameter;
+/// \cond SKIP_IN_MANUAL
+using Default_named_parameters = CGAL::parameters::Default_named_parameters;
+
+#define CGAL_DS_NAMED_PARAMETER(TAG, NAME)                                                        \
+  template <typename T>                                                                           \
+  CGAL::Named_function_parameters<T, internal_np::TAG> NAME(const T& t)                           \
+  {                                                                                               \
+    return CGAL::Named_function_parameters<T, internal_np::TAG>(t);                               \
+  }                                                                                               \
+  template <typename T, typename T2, typename Tag2, typename Base2>                               \
+  CGAL::Named_function_parameters<T, internal_np::TAG,                                            \
+                                  CGAL::Named_function_parameters<T2, Tag2, Base2> >              \
+  NAME(const T& t, const CGAL::Named_function_parameters<T2, Tag2, Base2>& base)                  \
+  {                                                                                               \
+    return CGAL::Named_function_parameters<T, internal_np::TAG,                                   \
+                                           CGAL::Named_function_parameters<T2, Tag2, Base2> >(    \
+      t, base);                                                                                   \
+  }
+/// \endcond
+
+/// \fn number_of_neighbors
+/// The number `k` of nearest data points of a local estimate (tangent planes, distances).
+CGAL_DS_NAMED_PARAMETER(number_of_neighbors_t, number_of_neighbors)
+
+} // namespace parameters
+} // namespace Deformable_surface
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,473 @@
+// Copyright (c) 2026 DeformableSurface contributors.
+#ifndef CGAL_DEFORMABLE_SURFACE_POINT_SET_FIELD_3_H
+#define CGAL_DEFORMABLE_SURFACE_POINT_SET_FIELD_3_H
+
+/// \file point_set_field_3.h
+/// `Point_set_field_3`: an unorganized point set as the data that drives a deformable model.
+
+#include <DeformableSurface/internal/checks.h>
+#include <DeformableSurface/internal/parallel.h>
+#include <DeformableSurface/named_parameters.h>
+
+#include <CGAL/Euclidean_distance.h>
+#include <CGAL/Fuzzy_iso_box.h>
+#include <CGAL/Kd_tree.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+#include <CGAL/tags.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <iterator>
+#include <memory>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Deformable_surface {
+
+/*!
+  \ingroup PkgDeformableSurfaceFields
+
+  A local tangent plane of a point set: the centroid of the `k` nearest data points of a query
+  and the unit eigenvector of the smallest eigenvalue of their covariance matrix (principal
+  component analysis, as in \cgalCite{duan2004active}, section 5.1).
+
+  The normal is not oriented: its sign is arbitrary (but deterministic).
+*/
+template <class GeomTraits>
+struct Tangent_plane_3
+{
+  /// The centroid of the neighbours.
+  typename GeomTraits::Point_3 centroid;
+  /// The unit normal of the plane (unoriented); the null vector when the neighbours are all equal.
+  typename GeomTraits::Vector_3 normal;
+  /// The eigenvalues of the covariance matrix (divided by the number of neighbours), in
+  /// increasing order: `eigenvalues[0]` is the variance along the normal.
+  double eigenvalues[3] = {0, 0, 0};
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceFields
+
+  An unorganized point set (with optional normals) prepared for the local queries of the
+  deformable models that grow over it: nearest neighbours through a CGAL kd-tree, local tangent
+  planes by principal component analysis of the `k` nearest points, projection onto the local
+  surface, the distances a moving front needs, and per-point "visited" marks.
+
+  The field copies the points (and normals), so the input range may go away after construction.
+  After construction every const member function may be called from several threads at once;
+  the visited marks are atomic.
+
+  \tparam GeomTraits a model of `Kernel` (`Search_traits_3<GeomTraits>` must be valid).
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+  `CGAL::Parallel_if_available_tag`: how the tree is built and how the batched queries
+  (`tangent_planes()`, `mark_visited_near()`) run. Results do not depend on it.
+*/
+template <class GeomTraits, class ConcurrencyTag = CGAL::Parallel_if_available_tag>
+class Point_set_field_3
+{
+public:
+  /// \name Types
+  /// @{
+  using Geom_traits = GeomTraits;
+  using Concurrency_tag = ConcurrencyTag;
+  using FT = typename GeomTraits::FT;
+  using Point_3 = typename GeomTraits::Point_3;
+  using Vector_3 = typename GeomTraits::Vector_3;
+  using Tangent_plane = Tangent_plane_3<GeomTraits>;
+  /// The index of a data point, in input order.
+  using size_type = std::size_t;
+  /// @}
+
+private:
+  using Point_pmap = CGAL::Pointer_property_map<Point_3>;
+  using Base_traits = CGAL::Search_traits_3<GeomTraits>;
+  using Traits = CGAL::Search_traits_adapter<std::size_t, typename Point_pmap::const_type, Base_traits>;
+  using Distance =
+    CGAL::Distance_adapter<std::size_t, typename Point_pmap::const_type, CGAL::Euclidean_distance<Base_traits> >;
+  using Splitter = CGAL::Sliding_midpoint<Traits>;
+  using Tree = CGAL::Kd_tree<Traits, Splitter, CGAL::Tag_true, CGAL::Tag_true>;
+  using Knn = CGAL::Orthogonal_k_neighbor_search<Traits, Distance, Splitter, Tree>;
+  using Box = CGAL::Fuzzy_iso_box<Traits>;
+
+public:
+  /// \name Construction
+  /// @{
+
+  /*!
+    Builds the field from `points`.
+
+    \tparam PointRange a model of `ConstRange` whose value type is the key type of the point map.
+    \tparam NamedParameters a sequence of named parameters.
+
+    \param points the data points; at least one.
+    \param np an optional sequence of named parameters among the ones listed below.
+
+    \cgalNamedParamsBegin
+      \cgalParamNBegin{point_map}
+        \cgalParamDescription{a property map associating points to the elements of `points`}
+        \cgalParamType{a model of `ReadablePropertyMap` whose value type is `Point_3`}
+        \cgalParamDefault{`CGAL::Identity_property_map<Point_3>`}
+      \cgalParamNEnd
+      \cgalParamNBegin{normal_map}
+        \cgalParamDescription{a property map associating normals to the elements of `points`}
+        \cgalParamType{a model of `ReadablePropertyMap` whose value type is `Vector_3`}
+        \cgalParamDefault{none: `has_normals()` is `false`}
+      \cgalParamNEnd
+      \cgalParamNBegin{number_of_neighbors}
+        \cgalParamDescription{the number `k` of nearest points of a local tangent plane}
+        \cgalParamType{`std::size_t`}
+        \cgalParamDefault{5, as in the 2.5D active contour paper}
+        \cgalParamExtra{must be at least 3; it is capped to the number of points}
+      \cgalParamNEnd
+    \cgalNamedParamsEnd
+
+    \throws std::invalid_argument if `points` is empty, a coordinate is not finite, or
+    `number_of_neighbors` is below 3.
+  */
+  template <class PointRange, class NamedParameters = parameters::Default_named_parameters>
+  explicit Point_set_field_3(const PointRange& points,
+                             const NamedParameters& np = parameters::default_values())
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    using CGAL_NP = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
+    const auto point_map = CGAL_NP::get_const_point_map(points, np);
+    const std::size_t k =
+      choose_parameter(get_parameter(np, internal_np::number_of_neighbors), std::size_t(5));
+    constexpr const char* where = "Point_set_field_3";
+    if(k < 3)
+      internal::throw_invalid_argument(where, "parameter 'number_of_neighbors' must be at least 3");
+
+    const std::size_t n = static_cast<std::size_t>(std::distance(std::begin(points), std::end(points)));
+    if(n == 0)
+      internal::throw_invalid_argument(where, "the point range is empty");
+    points_.reserve(n);
+    for(const auto& item : points) {
+      const Point_3& p = get(point_map, item);
+      if(!internal::is_finite_point_3(p))
+        internal::throw_invalid_argument(where, "point " + std::to_string(points_.size()) +
+                                                  " has a coordinate that is not finite");
+      points_.push_back(p);
+    }
+    if constexpr(CGAL_NP::has_normal_map()) {
+      const auto normal_map = CGAL_NP::get_normal_map(points, np);
+      normals_.reserve(n);
+      for(const auto& item : points)
+        normals_.push_back(get(normal_map, item));
+    }
+    k_ = (std::min)(k, n);
+    visited_.reset(new std::atomic<std::uint8_t>[n]);
+    for(std::size_t i = 0; i < n; ++i)
+      visited_[i].store(0, std::memory_order_relaxed);
+
+    std::vector<std::size_t> indices(n);
+    for(std::size_t i = 0; i < n; ++i)
+      indices[i] = i;
+    tree_.reset(new Tree(indices.begin(), indices.end(), Splitter(), traits()));
+    tree_->template build<ConcurrencyTag>();
+  }
+
+  Point_set_field_3(Point_set_field_3&&) = default;
+  Point_set_field_3& operator=(Point_set_field_3&&) = default;
+  /// @}
+
+  /// \name Data
+  /// @{
+  /// The number of data points.
+  size_type size() const { return points_.size(); }
+  /// The data point of index `i`.
+  const Point_3& point(size_type i) const { return points_[i]; }
+  /// The data points, in input order.
+  const std::vector<Point_3>& points() const { return points_; }
+  /// Whether a `normal_map` was given.
+  bool has_normals() const { return !normals_.empty(); }
+  /// The input normal of point `i`. \pre `has_normals()`
+  const Vector_3& normal(size_type i) const { return normals_[i]; }
+  /// The default number of neighbours `k` of the local estimates.
+  std::size_t number_of_neighbors() const { return k_; }
+  /// @}
+
+  /// \name Nearest neighbours
+  /// @{
+
+  /// Writes the indices of the `k` data points nearest to `q` to `out`, nearest first, and
+  /// returns the iterator past the last. A data point at `q` is its own nearest neighbour.
+  template <class OutputIterator>
+  OutputIterator nearest_neighbors(const Point_3& q, std::size_t k, OutputIterator out) const
+  {
+    Knn search(*tree_, q, static_cast<unsigned int>((std::min)(k, size())), FT(0), true, distance());
+    for(auto it = search.begin(); it != search.end(); ++it)
+      *out++ = it->first;
+    return out;
+  }
+
+  /// The index of the data point nearest to `q`.
+  size_type nearest_point(const Point_3& q) const
+  {
+    Knn search(*tree_, q, 1, FT(0), true, distance());
+    return search.begin()->first;
+  }
+
+  /// Writes the indices of the data points in the axis-aligned box `[lo, hi]` to `out`.
+  template <class OutputIterator>
+  OutputIterator points_in_box(const Point_3& lo, const Point_3& hi, OutputIterator out) const
+  {
+    Box box(lo, hi, FT(0), traits());
+    return tree_->search(out, box);
+  }
+  /// @}
+
+  /// \name Local surface
+  /// @{
+
+  /// The tangent plane of the `number_of_neighbors()` data points nearest to `q`.
+  Tangent_plane tangent_plane(const Point_3& q) const { return tangent_plane(q, k_); }
+
+  /// The tangent plane of the `k` data points nearest to `q` (`k` is capped to `size()`).
+  Tangent_plane tangent_plane(const Point_3& q, std::size_t k) const
+  {
+    k = (std::min)(k, size());
+    Knn search(*tree_, q, static_cast<unsigned int>(k), FT(0), true, distance());
+    return fit_plane(search);
+  }
+
+  /// The tangent plane at data point `i` (from its `number_of_neighbors()` nearest points, itself included).
+  Tangent_plane tangent_plane_at(size_type i) const { return tangent_plane(points_[i], k_); }
+
+  /// The orthogonal projection of `q` onto its local tangent plane (`q` when the plane has no normal).
+  Point_3 project(const Point_3& q) const { return project(q, tangent_plane(q)); }
+
+  /// The orthogonal projection of `q` onto `plane`.
+  static Point_3 project(const Point_3& q, const Tangent_plane& plane)
+  {
+    const Vector_3 d = q - plane.centroid;
+    return q - (d * plane.normal) * plane.normal;
+  }
+
+  /// The distance from `q` to its local tangent plane: the distance to the local surface.
+  FT distance_to_surface(const Point_3& q) const
+  {
+    const Tangent_plane plane = tangent_plane(q);
+    return CGAL::abs((q - plane.centroid) * plane.normal);
+  }
+
+  /// The distance from `q` to the centroid of its `number_of_neighbors()` nearest data points.
+  /// Far from the data, or past the border of an open sampled surface, it is much larger than
+  /// the local spacing (the open-border test of the 2.5D active contour).
+  FT distance_to_centroid(const Point_3& q) const
+  {
+    return CGAL::approximate_sqrt(GeomTraits().compute_squared_distance_3_object()(q, tangent_plane(q).centroid));
+  }
+
+  /// The average spacing of the data exactly as `CGAL::compute_average_spacing(points, k)`
+  /// computes it: for every data point, the mean of its distances to its `k + 1` nearest data
+  /// points (itself among them, at distance 0), averaged over all points.
+  FT average_spacing(std::size_t k = 6) const
+  {
+    const std::size_t n = size();
+    if(n < 2)
+      return FT(0);
+    k = (std::min)(k + 1, n);
+    std::vector<double> means(n);
+    internal::parallel_for<ConcurrencyTag>(n, [&](std::size_t i) {
+      Knn search(*tree_, points_[i], static_cast<unsigned int>(k), FT(0), true, distance());
+      double s = 0;
+      for(auto it = search.begin(); it != search.end(); ++it)
+        s += CGAL::sqrt(CGAL::to_double(it->second));
+      means[i] = s / double(k);
+    });
+    double total = 0;
+    for(double m : means)
+      total += m;
+    return FT(total / double(n));
+  }
+  /// @}
+
+  /// \name Batched queries (parallel under `ConcurrencyTag`)
+  /// @{
+
+  /// The tangent plane at every data point, in input order.
+  std::vector<Tangent_plane> tangent_planes() const
+  {
+    std::vector<Tangent_plane> out(size());
+    internal::parallel_for<ConcurrencyTag>(size(), [&](std::size_t i) { out[i] = tangent_plane_at(i); });
+    return out;
+  }
+
+  /// The tangent plane of every query point of `queries` (a random-access range of `Point_3`), in order.
+  template <class QueryRange>
+  std::vector<Tangent_plane> tangent_planes(const QueryRange& queries) const
+  {
+    const std::size_t n = static_cast<std::size_t>(std::distance(std::begin(queries), std::end(queries)));
+    std::vector<Tangent_plane> out(n);
+    const auto first = std::begin(queries);
+    internal::parallel_for<ConcurrencyTag>(n, [&](std::size_t i) { out[i] = tangent_plane(*(first + i)); });
+    return out;
+  }
+  /// @}
+
+  /// \name Visited marks
+  /// A moving front marks the data points it has flowed over; a model stops when every point is visited.
+  /// @{
+
+  /// Whether point `i` is marked visited.
+  bool is_visited(size_type i) const { return visited_[i].load(std::memory_order_relaxed) != 0; }
+  /// Marks (or unmarks) point `i`.
+  void set_visited(size_type i, bool visited = true)
+  {
+    visited_[i].store(visited ? 1 : 0, std::memory_order_relaxed);
+  }
+  /// Unmarks every point.
+  void reset_visited()
+  {
+    for(std::size_t i = 0; i < size(); ++i)
+      visited_[i].store(0, std::memory_order_relaxed);
+  }
+  /// The number of visited points (counted: linear time).
+  std::size_t number_of_visited() const
+  {
+    std::size_t c = 0;
+    for(std::size_t i = 0; i < size(); ++i)
+      c += is_visited(i) ? 1 : 0;
+    return c;
+  }
+
+  /*!
+    Marks visited every data point within distance `d` of a face of `faces` (triangles of `tm`)
+    and returns the number of points newly marked. Costs a range query per face, so a growing
+    front passes only its new or moved faces.
+
+    \tparam FaceRange a range of `boost::graph_traits<TriangleMesh>::%face_descriptor`.
+    \tparam TriangleMesh a model of `FaceGraph` with triangle faces.
+
+    \cgalNamedParamsBegin
+      \cgalParamNBegin{vertex_point_map}
+        \cgalParamDescription{a property map associating points to the vertices of `tm`}
+        \cgalParamType{a model of `ReadablePropertyMap` with value type `Point_3`}
+        \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+      \cgalParamNEnd
+    \cgalNamedParamsEnd
+
+    \throws std::invalid_argument if `d` is negative or not finite.
+  */
+  template <class FaceRange, class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+  std::size_t mark_visited_near(const FaceRange& faces, const TriangleMesh& tm, const FT& d,
+                                const NamedParameters& np = parameters::default_values())
+  {
+    internal::check_non_negative(d, "Point_set_field_3::mark_visited_near", "d");
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+    const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                      get_const_property_map(CGAL::vertex_point, tm));
+    std::vector<face_descriptor> fs(std::begin(faces), std::end(faces));
+    const FT d2 = d * d;
+    const auto squared_distance = GeomTraits().compute_squared_distance_3_object();
+    std::atomic<std::size_t> newly{0};
+    internal::parallel_for<ConcurrencyTag>(fs.size(), [&](std::size_t fi) {
+      const auto h = halfedge(fs[fi], tm);
+      const Point_3& a = get(vpm, source(h, tm));
+      const Point_3& b = get(vpm, target(h, tm));
+      const Point_3& c = get(vpm, target(next(h, tm), tm));
+      const typename GeomTraits::Triangle_3 t(a, b, c);
+      const auto bb = t.bbox();
+      const Point_3 lo(bb.xmin() - d, bb.ymin() - d, bb.zmin() - d);
+      const Point_3 hi(bb.xmax() + d, bb.ymax() + d, bb.zmax() + d);
+      std::vector<std::size_t> candidates;
+      points_in_box(lo, hi, std::back_inserter(candidates));
+      std::size_t local = 0;
+      for(std::size_t i : candidates) {
+        if(is_visited(i))
+          continue;
+        if(squared_distance(points_[i], t) <= d2) {
+          std::uint8_t expected = 0;
+          if(visited_[i].compare_exchange_strong(expected, 1, std::memory_order_relaxed))
+            ++local;
+        }
+      }
+      newly.fetch_add(local, std::memory_order_relaxed);
+    });
+    return newly.load();
+  }
+
+  /// Marks visited every data point within distance `d` of `tm` (all its faces); see the face-range overload.
+  template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+  std::size_t mark_visited_near(const TriangleMesh& tm, const FT& d,
+                                const NamedParameters& np = parameters::default_values())
+  {
+    return mark_visited_near(faces(tm), tm, d, np);
+  }
+  /// @}
+
+private:
+  using Const_point_pmap = typename Point_pmap::const_type;
+  Traits traits() const { return Traits(Const_point_pmap(points_.data())); }
+  Distance distance() const { return Distance(Const_point_pmap(points_.data())); }
+
+  Tangent_plane fit_plane(const Knn& search) const
+  {
+    // Two passes, centred on the centroid: exact for coplanar points, well conditioned far from the origin.
+    double cx = 0, cy = 0, cz = 0;
+    std::size_t m = 0;
+    for(auto it = search.begin(); it != search.end(); ++it, ++m) {
+      const Point_3& p = points_[it->first];
+      cx += CGAL::to_double(p.x());
+      cy += CGAL::to_double(p.y());
+      cz += CGAL::to_double(p.z());
+    }
+    Tangent_plane plane;
+    if(m == 0)
+      return plane;
+    cx /= double(m);
+    cy /= double(m);
+    cz /= double(m);
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for(auto it = search.begin(); it != search.end(); ++it) {
+      const Point_3& p = points_[it->first];
+      const Eigen::Vector3d v(CGAL::to_double(p.x()) - cx, CGAL::to_double(p.y()) - cy,
+                              CGAL::to_double(p.z()) - cz);
+      cov.noalias() += v * v.transpose();
+    }
+    cov /= double(m);
+    plane.centroid = Point_3(cx, cy, cz);
+    if(cov.isZero(0)) {
+      plane.normal = CGAL::NULL_VECTOR;
+      return plane;
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(cov);
+    Eigen::Vector3d nrm = solver.eigenvectors().col(0);
+    // A near-degenerate spectrum can defeat the closed form; fall back to the iterative solver.
+    if(!nrm.allFinite() || std::abs(nrm.norm() - 1) > 1e-6) {
+      solver.compute(cov);
+      nrm = solver.eigenvectors().col(0);
+    }
+    nrm.normalize();
+    for(int i = 0; i < 3; ++i)
+      plane.eigenvalues[i] = solver.eigenvalues()(i);
+    plane.normal = Vector_3(nrm.x(), nrm.y(), nrm.z());
+    return plane;
+  }
+
+  std::vector<Point_3> points_;
+  std::vector<Vector_3> normals_;
+  std::size_t k_ = 5;
+  std::unique_ptr<std::atomic<std::uint8_t>[]> visited_;
+  std::unique_ptr<Tree> tree_;
+};
+
+} // namespace Deformable_surface
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,34 @@
+# One executable per public header (test_<header>.cpp, ctest name test_<header>), all linked to one
+# Catch2 main compiled once.
+find_package(Catch2 2 REQUIRED)
+
+add_library(ds_catch_main OBJECT catch_main.cpp)
+target_link_libraries(ds_catch_main PUBLIC Catch2::Catch2)
+
+function(ds_add_test name)
+  add_executable(${name} ${name}.cpp $<TARGET_OBJECTS:ds_catch_main>)
+  target_link_libraries(${name} PRIVATE DeformableSurface::DeformableSurface Catch2::Catch2 ds_warnings)
+  target_compile_definitions(${name} PRIVATE DS_DATA_DIR="${DS_DATA_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test)
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+ds_add_test(test_named_parameters)
+ds_add_test(test_visitor)
+ds_add_test(test_point_set_field_3)
+ds_add_test(test_image_field_3)
+ds_add_test(test_image_field_2)
+ds_add_test(test_implicit_field_3)
+ds_add_test(test_differential_operators)
+ds_add_test(test_boundary_operators)
+
+# The installed package works for a consumer: install into a scratch prefix, then configure and
+# build a small out-of-tree project that calls find_package(DeformableSurface).
+add_test(NAME test_install
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -P ${PROJECT_SOURCE_DIR}/test/consumer/run_consumer_test.cmake)

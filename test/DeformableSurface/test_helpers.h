@@ -1,0 +1,113 @@
+// Shapes with known answers, shared by the tests.
+#ifndef DS_TEST_HELPERS_H
+#define DS_TEST_HELPERS_H
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/generators.h>
+#include <CGAL/subdivision_method_3.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace ds_test {
+
+inline std::string data_path(const std::string& relative) { return std::string(DS_DATA_DIR) + "/" + relative; }
+
+/// A sphere of radius r around c: an icosahedron refined by `levels` Loop steps, vertices projected.
+template <class K>
+CGAL::Surface_mesh<typename K::Point_3> icosphere(int levels, double r = 1,
+                                                   typename K::Point_3 c = typename K::Point_3(0, 0, 0))
+{
+  using Mesh = CGAL::Surface_mesh<typename K::Point_3>;
+  Mesh m;
+  CGAL::make_icosahedron(m, typename K::Point_3(0, 0, 0), 1.0);
+  if(levels > 0)
+    CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(levels));
+  for(auto v : m.vertices()) {
+    const auto d = m.point(v) - CGAL::ORIGIN;
+    const double l = std::sqrt(CGAL::to_double(d.squared_length()));
+    m.point(v) = c + (r / l) * d;
+  }
+  return m;
+}
+
+/// Points on a sphere of radius r around c, `n` of them on a Fibonacci spiral (near-uniform).
+template <class K>
+std::vector<typename K::Point_3> fibonacci_sphere(std::size_t n, double r = 1,
+                                                  typename K::Point_3 c = typename K::Point_3(0, 0, 0))
+{
+  std::vector<typename K::Point_3> pts;
+  pts.reserve(n);
+  const double golden = CGAL_PI * (3 - std::sqrt(5.0));
+  for(std::size_t i = 0; i < n; ++i) {
+    const double z = 1 - 2 * (double(i) + 0.5) / double(n);
+    const double s = std::sqrt(1 - z * z);
+    const double t = golden * double(i);
+    pts.emplace_back(c.x() + r * s * std::cos(t), c.y() + r * s * std::sin(t), c.z() + r * z);
+  }
+  return pts;
+}
+
+/// A flat disc of radius R in the plane z = 0: a centre vertex and `rings` rings of `m` vertices each,
+/// counterclockwise seen from +z (its normal is +z). The outer ring lies on the circle of radius R.
+template <class K>
+CGAL::Surface_mesh<typename K::Point_3> polar_disc(std::size_t rings, std::size_t m, double R)
+{
+  using Mesh = CGAL::Surface_mesh<typename K::Point_3>;
+  using P = typename K::Point_3;
+  Mesh mesh;
+  std::vector<std::vector<typename Mesh::Vertex_index>> ring(rings + 1);
+  ring[0].push_back(mesh.add_vertex(P(0, 0, 0)));
+  for(std::size_t i = 1; i <= rings; ++i)
+    for(std::size_t j = 0; j < m; ++j) {
+      const double a = 2 * CGAL_PI * double(j) / double(m), rad = R * double(i) / double(rings);
+      ring[i].push_back(mesh.add_vertex(P(rad * std::cos(a), rad * std::sin(a), 0)));
+    }
+  for(std::size_t j = 0; j < m; ++j)
+    mesh.add_face(ring[0][0], ring[1][j], ring[1][(j + 1) % m]);
+  for(std::size_t i = 1; i < rings; ++i)
+    for(std::size_t j = 0; j < m; ++j) {
+      const std::size_t jn = (j + 1) % m;
+      mesh.add_face(ring[i][j], ring[i + 1][j], ring[i + 1][jn]);
+      mesh.add_face(ring[i][j], ring[i + 1][jn], ring[i][jn]);
+    }
+  return mesh;
+}
+
+/// The upper half (z >= 0) of an icosphere-like mesh: a latitude-longitude hemisphere of radius r
+/// with `m` vertices per latitude ring and `rings` rings from the rim (z = 0) to the pole.
+template <class K>
+CGAL::Surface_mesh<typename K::Point_3> hemisphere(std::size_t rings, std::size_t m, double r)
+{
+  using Mesh = CGAL::Surface_mesh<typename K::Point_3>;
+  using P = typename K::Point_3;
+  Mesh mesh;
+  std::vector<std::vector<typename Mesh::Vertex_index>> ring(rings);
+  for(std::size_t i = 0; i < rings; ++i) {
+    const double phi = 0.5 * CGAL_PI * double(i) / double(rings); // latitude, 0 at the rim
+    for(std::size_t j = 0; j < m; ++j) {
+      const double a = 2 * CGAL_PI * (double(j) + 0.5 * double(i % 2)) / double(m);
+      ring[i].push_back(mesh.add_vertex(P(r * std::cos(phi) * std::cos(a), r * std::cos(phi) * std::sin(a), r * std::sin(phi))));
+    }
+  }
+  const auto pole = mesh.add_vertex(P(0, 0, r));
+  for(std::size_t i = 0; i + 1 < rings; ++i)
+    for(std::size_t j = 0; j < m; ++j) {
+      const std::size_t jn = (j + 1) % m;
+      if(i % 2 == 0) {
+        mesh.add_face(ring[i][j], ring[i][jn], ring[i + 1][j]);
+        mesh.add_face(ring[i + 1][j], ring[i][jn], ring[i + 1][jn]);
+      } else {
+        mesh.add_face(ring[i][j], ring[i][jn], ring[i + 1][jn]);
+        mesh.add_face(ring[i][j], ring[i + 1][jn], ring[i + 1][j]);
+      }
+    }
+  for(std::size_t j = 0; j < m; ++j)
+    mesh.add_face(ring[rings - 1][j], ring[rings - 1][(j + 1) % m], pole);
+  return mesh;
+}
+
+} // namespace ds_test
+
+#endif
