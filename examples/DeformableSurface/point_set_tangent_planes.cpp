@@ -32,6 +32,8 @@ int main(int argc, char** argv)
     const std::string output = cl.positional(1, "tangent_planes.xyz");
     const std::size_t k = cl.get_as<std::size_t>("neighbors");
 
+    if(!std::ifstream(input))
+      throw std::runtime_error("cannot open '" + input + "'");
     Point_set points;
     if(!CGAL::IO::read_point_set(input, points) || points.empty())
       throw std::runtime_error("cannot read points from '" + input + "'");

@@ -15,6 +15,8 @@
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/hilbert_sort.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -28,6 +30,7 @@
 #include <cstdint>
 #include <iterator>
 #include <memory>
+#include <numeric>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -152,13 +155,14 @@ public:
     const std::size_t n = static_cast<std::size_t>(std::distance(std::begin(points), std::end(points)));
     if(n == 0)
       internal::throw_invalid_argument(where, "the point range is empty");
-    points_.reserve(n);
+    std::vector<Point_3> input_points;
+    input_points.reserve(n);
     for(const auto& item : points) {
       const Point_3& p = get(point_map, item);
       if(!internal::is_finite_point_3(p))
-        internal::throw_invalid_argument(where, "point " + std::to_string(points_.size()) +
+        internal::throw_invalid_argument(where, "point " + std::to_string(input_points.size()) +
                                                   " has a coordinate that is not finite");
-      points_.push_back(p);
+      input_points.push_back(p);
     }
     if constexpr(CGAL_NP::has_normal_map()) {
       const auto normal_map = CGAL_NP::get_normal_map(points, np);
@@ -171,10 +175,22 @@ public:
     for(std::size_t i = 0; i < n; ++i)
       visited_[i].store(0, std::memory_order_relaxed);
 
-    std::vector<std::size_t> indices(n);
-    for(std::size_t i = 0; i < n; ++i)
-      indices[i] = i;
-    tree_.reset(new Tree(indices.begin(), indices.end(), Splitter(), traits()));
+    // The tree holds the points in Hilbert order, so that a query and its neighbours, and
+    // consecutive queries of a batch, touch nearby memory; the public indices stay the input's.
+    input_of_.resize(n);
+    std::iota(input_of_.begin(), input_of_.end(), std::size_t(0));
+    using Sort_traits = CGAL::Spatial_sort_traits_adapter_3<GeomTraits, Const_point_pmap>;
+    CGAL::hilbert_sort<ConcurrencyTag>(input_of_.begin(), input_of_.end(),
+                                       Sort_traits(Const_point_pmap(input_points.data())));
+    points_.resize(n);
+    rank_of_.resize(n);
+    for(std::size_t j = 0; j < n; ++j) {
+      points_[j] = input_points[input_of_[j]];
+      rank_of_[input_of_[j]] = j;
+    }
+    std::vector<std::size_t> slots(n);
+    std::iota(slots.begin(), slots.end(), std::size_t(0));
+    tree_.reset(new Tree(slots.begin(), slots.end(), Splitter(), traits()));
     tree_->template build<ConcurrencyTag>();
   }
 
@@ -187,9 +203,7 @@ public:
   /// The number of data points.
   size_type size() const { return points_.size(); }
   /// The data point of index `i`.
-  const Point_3& point(size_type i) const { return points_[i]; }
-  /// The data points, in input order.
-  const std::vector<Point_3>& points() const { return points_; }
+  const Point_3& point(size_type i) const { return points_[rank_of_[i]]; }
   /// Whether a `normal_map` was given.
   bool has_normals() const { return !normals_.empty(); }
   /// The input normal of point `i`. \pre `has_normals()`
@@ -208,7 +222,7 @@ public:
   {
     Knn search(*tree_, q, static_cast<unsigned int>((std::min)(k, size())), FT(0), true, distance());
     for(auto it = search.begin(); it != search.end(); ++it)
-      *out++ = it->first;
+      *out++ = input_of_[it->first];
     return out;
   }
 
@@ -216,15 +230,18 @@ public:
   size_type nearest_point(const Point_3& q) const
   {
     Knn search(*tree_, q, 1, FT(0), true, distance());
-    return search.begin()->first;
+    return input_of_[search.begin()->first];
   }
 
   /// Writes the indices of the data points in the axis-aligned box `[lo, hi]` to `out`.
   template <class OutputIterator>
   OutputIterator points_in_box(const Point_3& lo, const Point_3& hi, OutputIterator out) const
   {
-    Box box(lo, hi, FT(0), traits());
-    return tree_->search(out, box);
+    std::vector<std::size_t> slots;
+    slots_in_box(lo, hi, slots);
+    for(std::size_t j : slots)
+      *out++ = input_of_[j];
+    return out;
   }
   /// @}
 
@@ -243,7 +260,7 @@ public:
   }
 
   /// The tangent plane at data point `i` (from its `number_of_neighbors()` nearest points, itself included).
-  Tangent_plane tangent_plane_at(size_type i) const { return tangent_plane(points_[i], k_); }
+  Tangent_plane tangent_plane_at(size_type i) const { return tangent_plane(point(i), k_); }
 
   /// The orthogonal projection of `q` onto its local tangent plane (`q` when the plane has no normal).
   Point_3 project(const Point_3& q) const { return project(q, tangent_plane(q)); }
@@ -285,7 +302,7 @@ public:
       double s = 0;
       for(auto it = search.begin(); it != search.end(); ++it)
         s += CGAL::sqrt(CGAL::to_double(it->second));
-      means[i] = s / double(k);
+      means[i] = s / double(k); // in tree order: the sum below is the same for every tag
     });
     double total = 0;
     for(double m : means)
@@ -301,7 +318,7 @@ public:
   std::vector<Tangent_plane> tangent_planes() const
   {
     std::vector<Tangent_plane> out(size());
-    internal::parallel_for<ConcurrencyTag>(size(), [&](std::size_t i) { out[i] = tangent_plane_at(i); });
+    internal::parallel_for<ConcurrencyTag>(size(), [&](std::size_t j) { out[input_of_[j]] = tangent_plane(points_[j], k_); });
     return out;
   }
 
@@ -384,13 +401,14 @@ public:
       const auto bb = t.bbox();
       const Point_3 lo(bb.xmin() - d, bb.ymin() - d, bb.zmin() - d);
       const Point_3 hi(bb.xmax() + d, bb.ymax() + d, bb.zmax() + d);
-      std::vector<std::size_t> candidates;
-      points_in_box(lo, hi, std::back_inserter(candidates));
+      std::vector<std::size_t> slots;
+      slots_in_box(lo, hi, slots);
       std::size_t local = 0;
-      for(std::size_t i : candidates) {
+      for(std::size_t j : slots) {
+        const std::size_t i = input_of_[j];
         if(is_visited(i))
           continue;
-        if(squared_distance(points_[i], t) <= d2) {
+        if(squared_distance(points_[j], t) <= d2) {
           std::uint8_t expected = 0;
           if(visited_[i].compare_exchange_strong(expected, 1, std::memory_order_relaxed))
             ++local;
@@ -412,6 +430,11 @@ public:
 
 private:
   using Const_point_pmap = typename Point_pmap::const_type;
+  void slots_in_box(const Point_3& lo, const Point_3& hi, std::vector<std::size_t>& slots) const
+  {
+    Box box(lo, hi, FT(0), traits());
+    tree_->search(std::back_inserter(slots), box);
+  }
   Traits traits() const { return Traits(Const_point_pmap(points_.data())); }
   Distance distance() const { return Distance(Const_point_pmap(points_.data())); }
 
@@ -460,8 +483,10 @@ private:
     return plane;
   }
 
-  std::vector<Point_3> points_;
-  std::vector<Vector_3> normals_;
+  std::vector<Point_3> points_;          // in tree (Hilbert) order
+  std::vector<std::size_t> input_of_;    // tree slot -> input index
+  std::vector<std::size_t> rank_of_;     // input index -> tree slot
+  std::vector<Vector_3> normals_;        // in input order
   std::size_t k_ = 5;
   std::unique_ptr<std::atomic<std::uint8_t>[]> visited_;
   std::unique_ptr<Tree> tree_;
