@@ -32,10 +32,11 @@ class Image_field_2
 public:
   /// \name Types
   /// @{
-  using Geom_traits = GeomTraits;
-  using FT = typename GeomTraits::FT;
-  using Point_2 = typename GeomTraits::Point_2;
-  using Vector_2 = typename GeomTraits::Vector_2;
+
+  using Geom_traits = GeomTraits; ///< the geometric traits (kernel)
+  using FT = typename GeomTraits::FT; ///< the number type
+  using Point_2 = typename GeomTraits::Point_2; ///< the point type
+  using Vector_2 = typename GeomTraits::Vector_2; ///< the vector type
   /// @}
 
   /// Builds the image from `values` in x-fastest order (`values[i + nx j]` is pixel `(i, j)`).

@@ -45,10 +45,11 @@ class Image_field_3
 public:
   /// \name Types
   /// @{
-  using Geom_traits = GeomTraits;
-  using FT = typename GeomTraits::FT;
-  using Point_3 = typename GeomTraits::Point_3;
-  using Vector_3 = typename GeomTraits::Vector_3;
+
+  using Geom_traits = GeomTraits; ///< the geometric traits (kernel)
+  using FT = typename GeomTraits::FT; ///< the number type
+  using Point_3 = typename GeomTraits::Point_3; ///< the point type
+  using Vector_3 = typename GeomTraits::Vector_3; ///< the vector type
   /// @}
 
   /// \name Construction
@@ -111,6 +112,7 @@ public:
 
   /// \name Grid
   /// @{
+
   /// The number of voxels along x, y and z.
   const std::array<std::size_t, 3>& dimensions() const { return grid_.dims(); }
   /// The voxel size along x, y and z.
@@ -134,6 +136,7 @@ public:
 
   /// \name Field
   /// @{
+
   /// The trilinear interpolation of the voxels at `p` (see the class documentation outside the image).
   FT value(const Point_3& p) const { return FT(grid_.value(to_coords(p))); }
   /// The gradient at `p` in world units (see the class documentation).
@@ -146,6 +149,7 @@ public:
 
   /// \name Derived fields
   /// @{
+
   /// The image convolved with a Gaussian of standard deviation `sigma` (world units; 0 copies), the
   /// kernel truncated at 3 sigma, the border voxels replicated.
   /// \throws std::invalid_argument if `sigma` is negative or not finite.

@@ -40,10 +40,11 @@ class Implicit_field_3
 public:
   /// \name Types
   /// @{
-  using Geom_traits = GeomTraits;
-  using FT = typename GeomTraits::FT;
-  using Point_3 = typename GeomTraits::Point_3;
-  using Vector_3 = typename GeomTraits::Vector_3;
+
+  using Geom_traits = GeomTraits; ///< the geometric traits (kernel)
+  using FT = typename GeomTraits::FT; ///< the number type
+  using Point_3 = typename GeomTraits::Point_3; ///< the point type
+  using Vector_3 = typename GeomTraits::Vector_3; ///< the vector type
   /// @}
 
   /// The field of `f` with a central-difference gradient of step `h`.
@@ -62,7 +63,7 @@ public:
   /// The analytic gradient at `p`, or its central-difference estimate.
   Vector_3 gradient(const Point_3& p) const
   {
-    if constexpr(!std::is_same<Gradient, internal::No_gradient>::value) {
+    if constexpr(has_analytic_gradient()) {
       return grad_(p);
     } else {
       const FT h(h_), two_h(2 * h_);

@@ -33,6 +33,10 @@ CGAL_DS_NAMED_PARAMETER_TAG(number_of_neighbors_t, number_of_neighbors)
 
   The functions of CGAL's `parameters` namespace that read packs (`get_parameter`,
   `choose_parameter`, `default_values`) are re-exported here.
+
+  | parameter | meaning | used by |
+  |-----------|---------|---------|
+  | `number_of_neighbors(k)` | the number `k` of nearest data points of a local estimate (tangent plane, distances) | `Point_set_field_3` |
 */
 namespace parameters {
 
@@ -60,9 +64,9 @@ using Default_named_parameters = CGAL::parameters::Default_named_parameters;
   }
 /// \endcond
 
-/// \fn number_of_neighbors
-/// The number `k` of nearest data points of a local estimate (tangent planes, distances).
+/// \cond SKIP_IN_MANUAL
 CGAL_DS_NAMED_PARAMETER(number_of_neighbors_t, number_of_neighbors)
+/// \endcond
 
 } // namespace parameters
 } // namespace Deformable_surface

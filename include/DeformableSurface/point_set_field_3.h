@@ -82,12 +82,13 @@ class Point_set_field_3
 public:
   /// \name Types
   /// @{
-  using Geom_traits = GeomTraits;
-  using Concurrency_tag = ConcurrencyTag;
-  using FT = typename GeomTraits::FT;
-  using Point_3 = typename GeomTraits::Point_3;
-  using Vector_3 = typename GeomTraits::Vector_3;
-  using Tangent_plane = Tangent_plane_3<GeomTraits>;
+
+  using Geom_traits = GeomTraits; ///< the geometric traits (kernel)
+  using Concurrency_tag = ConcurrencyTag; ///< how the batched queries run
+  using FT = typename GeomTraits::FT; ///< the number type
+  using Point_3 = typename GeomTraits::Point_3; ///< the point type
+  using Vector_3 = typename GeomTraits::Vector_3; ///< the vector type
+  using Tangent_plane = Tangent_plane_3<GeomTraits>; ///< a local tangent plane
   /// The index of a data point, in input order.
   using size_type = std::size_t;
   /// @}
@@ -194,12 +195,15 @@ public:
     tree_->template build<ConcurrencyTag>();
   }
 
+  /// Moves the field (it cannot be copied: it owns a kd-tree and atomic marks).
   Point_set_field_3(Point_set_field_3&&) = default;
+  /// Moves the field.
   Point_set_field_3& operator=(Point_set_field_3&&) = default;
   /// @}
 
   /// \name Data
   /// @{
+
   /// The number of data points.
   size_type size() const { return points_.size(); }
   /// The data point of index `i`.

@@ -19,6 +19,7 @@ ds_add_test(test_point_set_field_3)
 ds_add_test(test_image_field_3)
 ds_add_test(test_image_field_2)
 ds_add_test(test_implicit_field_3)
+ds_add_test(test_implicit_field_2)
 ds_add_test(test_differential_operators)
 ds_add_test(test_boundary_operators)
 
