@@ -52,6 +52,13 @@ target_compile_options(ds_warnings INTERFACE -Wall -Wextra)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# An example or benchmark: one source file, linked to the package, into bin/.
+function(ds_add_program name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE DeformableSurface::DeformableSurface ds_warnings)
+  target_compile_definitions(${name} PRIVATE DS_DATA_DIR="${DS_DATA_DIR}")
+endfunction()
+
 # Where the examples, tests and benchmarks find CGAL's sample data by default.
 set(DS_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" CACHE PATH "CGAL sample data (extracted by scripts/setup.sh)")
 

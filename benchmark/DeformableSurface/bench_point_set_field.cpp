@@ -38,20 +38,31 @@ struct Run
   double mib = 0;
 };
 
-template <class Tag>
-Run run_ours(const std::vector<Point>& points, std::size_t k)
+// Times `estimate` (which returns what it keeps alive) and the resident memory it adds.
+template <class Estimate>
+Run measure(const Estimate& estimate)
 {
   Run r;
   const double m0 = ds_bench::resident_mib();
   const double t0 = ds_bench::now_seconds();
-  DS::Point_set_field_3<K, Tag> field(points, DS::parameters::number_of_neighbors(k));
-  const auto planes = field.tangent_planes();
+  r.normals = estimate();
   r.seconds = ds_bench::now_seconds() - t0;
   r.mib = ds_bench::resident_mib() - m0;
-  r.normals.reserve(planes.size());
-  for(const auto& p : planes)
-    r.normals.push_back(p.normal);
   return r;
+}
+
+template <class Tag>
+Run run_ours(const std::vector<Point>& points, std::size_t k)
+{
+  return measure([&] {
+    DS::Point_set_field_3<K, Tag> field(points, DS::parameters::number_of_neighbors(k));
+    const auto planes = field.tangent_planes();
+    std::vector<Vector> normals;
+    normals.reserve(planes.size());
+    for(const auto& p : planes)
+      normals.push_back(p.normal);
+    return normals;
+  });
 }
 
 template <class Tag>
@@ -62,18 +73,16 @@ Run run_cgal(const std::vector<Point>& points, std::size_t k)
   pn.reserve(points.size());
   for(const Point& p : points)
     pn.emplace_back(p, CGAL::NULL_VECTOR);
-  Run r;
-  const double m0 = ds_bench::resident_mib();
-  const double t0 = ds_bench::now_seconds();
-  CGAL::pca_estimate_normals<Tag>(pn, static_cast<unsigned int>(k - 1),
-                                  CGAL::parameters::point_map(CGAL::First_of_pair_property_map<PN>())
-                                    .normal_map(CGAL::Second_of_pair_property_map<PN>()));
-  r.seconds = ds_bench::now_seconds() - t0;
-  r.mib = ds_bench::resident_mib() - m0;
-  r.normals.reserve(pn.size());
-  for(const auto& p : pn)
-    r.normals.push_back(p.second);
-  return r;
+  return measure([&] {
+    CGAL::pca_estimate_normals<Tag>(pn, static_cast<unsigned int>(k - 1),
+                                    CGAL::parameters::point_map(CGAL::First_of_pair_property_map<PN>())
+                                      .normal_map(CGAL::Second_of_pair_property_map<PN>()));
+    std::vector<Vector> normals;
+    normals.reserve(pn.size());
+    for(const auto& p : pn)
+      normals.push_back(p.second);
+    return normals;
+  });
 }
 
 double mean_abs_cos(const std::vector<Vector>& a, const std::vector<Vector>& b)
@@ -120,10 +129,10 @@ int main(int argc, char** argv)
 
     ds_bench::Table table({"method", "mode", "seconds", "time_ratio_to_cgal", "memory_mib", "mean_abs_cos_vs_cgal"});
     table.add("Point_set_field_3::tangent_planes", "sequential", ours_seq.seconds, ours_seq.seconds / cgal_seq.seconds,
-              ours_seq.mib, mean_abs_cos(ours_seq.normals, cgal_seq.normals));
+              ours_seq.mib, ds_bench::fixed(mean_abs_cos(ours_seq.normals, cgal_seq.normals), 6));
     table.add("CGAL::pca_estimate_normals", "sequential", cgal_seq.seconds, 1.0, cgal_seq.mib, 1.0);
     table.add("Point_set_field_3::tangent_planes", "parallel", ours_par.seconds, ours_par.seconds / cgal_par.seconds,
-              ours_par.mib, mean_abs_cos(ours_par.normals, cgal_par.normals));
+              ours_par.mib, ds_bench::fixed(mean_abs_cos(ours_par.normals, cgal_par.normals), 6));
     table.add("CGAL::pca_estimate_normals", "parallel", cgal_par.seconds, 1.0, cgal_par.mib, 1.0);
     std::ostringstream title;
     title << "tangent planes of " << points.size() << " points, " << k << " points per plane (CGAL k = " << k - 1

@@ -30,6 +30,14 @@ inline double resident_mib()
   return double(pages_resident) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
+/// `v` with `digits` digits after the point, for the table.
+inline std::string fixed(double v, int digits)
+{
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+
 /// A table of strings: printed aligned on stdout, written as CSV.
 class Table
 {

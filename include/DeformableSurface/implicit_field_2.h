@@ -39,33 +39,22 @@ public:
 
   /// The field of `f` with a central-difference gradient of step `h`.
   /// \throws std::invalid_argument if `h` is not positive.
-  explicit Implicit_field_2(Function f, double h = 1e-5) : f_(std::move(f)), h_(h)
-  {
-    internal::check_positive(h, "Implicit_field_2", "h");
-  }
+  explicit Implicit_field_2(Function f, double h = 1e-5) : impl_(std::move(f), h, "Implicit_field_2") {}
   /// The field of `f` with the analytic gradient `grad`.
-  Implicit_field_2(Function f, Gradient grad) : f_(std::move(f)), grad_(std::move(grad)), h_(0) {}
+  Implicit_field_2(Function f, Gradient grad) : impl_(std::move(f), std::move(grad)) {}
 
   /// `f(p)`.
-  FT value(const Point_2& p) const { return FT(f_(p)); }
+  FT value(const Point_2& p) const { return impl_.value(p); }
   /// The analytic gradient at `p`, or its central-difference estimate.
-  Vector_2 gradient(const Point_2& p) const
-  {
-    if constexpr(has_analytic_gradient()) {
-      return grad_(p);
-    } else {
-      const FT h(h_), two_h(2 * h_);
-      return Vector_2((FT(f_(Point_2(p.x() + h, p.y()))) - FT(f_(Point_2(p.x() - h, p.y())))) / two_h,
-                      (FT(f_(Point_2(p.x(), p.y() + h))) - FT(f_(Point_2(p.x(), p.y() - h)))) / two_h);
-    }
-  }
+  Vector_2 gradient(const Point_2& p) const { return impl_.gradient(p); }
   /// Whether the gradient is analytic.
-  static constexpr bool has_analytic_gradient() { return !std::is_same<Gradient, internal::No_gradient>::value; }
+  static constexpr bool has_analytic_gradient() { return Impl::has_analytic_gradient(); }
+  /// The function.
+  const Function& function() const { return impl_.function(); }
 
 private:
-  Function f_;
-  Gradient grad_{};
-  double h_;
+  using Impl = internal::Implicit_function<2, FT, Point_2, Vector_2, Function, Gradient>;
+  Impl impl_;
 };
 
 /*!

@@ -15,7 +15,54 @@ namespace Deformable_surface {
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
+
 struct No_gradient {};
+
+template <class Point>
+Point offset_along_axis(const Point& p, int axis, double h, std::integral_constant<int, 2>)
+{
+  return Point(p.x() + (axis == 0 ? h : 0), p.y() + (axis == 1 ? h : 0));
+}
+template <class Point>
+Point offset_along_axis(const Point& p, int axis, double h, std::integral_constant<int, 3>)
+{
+  return Point(p.x() + (axis == 0 ? h : 0), p.y() + (axis == 1 ? h : 0), p.z() + (axis == 2 ? h : 0));
+}
+
+// The function, its optional analytic gradient, and central differences of step h: the body of
+// Implicit_field_2 and Implicit_field_3.
+template <int D, class FT, class Point, class Vector, class Function, class Gradient>
+class Implicit_function
+{
+public:
+  Implicit_function(Function f, double h, const char* where) : f_(std::move(f)), h_(h) { check_positive(h, where, "h"); }
+  Implicit_function(Function f, Gradient grad) : f_(std::move(f)), grad_(std::move(grad)), h_(0) {}
+
+  static constexpr bool has_analytic_gradient() { return !std::is_same<Gradient, No_gradient>::value; }
+  FT value(const Point& p) const { return FT(f_(p)); }
+  Vector gradient(const Point& p) const
+  {
+    if constexpr(has_analytic_gradient()) {
+      return grad_(p);
+    } else {
+      FT g[D];
+      for(int a = 0; a < D; ++a)
+        g[a] = (value(offset_along_axis(p, a, h_, std::integral_constant<int, D>())) -
+                value(offset_along_axis(p, a, -h_, std::integral_constant<int, D>()))) / FT(2 * h_);
+      if constexpr(D == 2)
+        return Vector(g[0], g[1]);
+      else
+        return Vector(g[0], g[1], g[2]);
+    }
+  }
+  const Function& function() const { return f_; }
+
+private:
+  Function f_;
+  Gradient grad_{};
+  double h_;
+};
+
 } // namespace internal
 /// \endcond
 
@@ -49,41 +96,26 @@ public:
 
   /// The field of `f` with a central-difference gradient of step `h`.
   /// \throws std::invalid_argument if `h` is not positive.
-  explicit Implicit_field_3(Function f, double h = 1e-5) : f_(std::move(f)), h_(h)
-  {
-    internal::check_positive(h, "Implicit_field_3", "h");
-  }
+  explicit Implicit_field_3(Function f, double h = 1e-5) : impl_(std::move(f), h, "Implicit_field_3") {}
 
   /// The field of `f` with the analytic gradient `grad`.
-  Implicit_field_3(Function f, Gradient grad) : f_(std::move(f)), grad_(std::move(grad)), h_(0) {}
+  Implicit_field_3(Function f, Gradient grad) : impl_(std::move(f), std::move(grad)) {}
 
   /// `f(p)`.
-  FT value(const Point_3& p) const { return FT(f_(p)); }
+  FT value(const Point_3& p) const { return impl_.value(p); }
 
   /// The analytic gradient at `p`, or its central-difference estimate.
-  Vector_3 gradient(const Point_3& p) const
-  {
-    if constexpr(has_analytic_gradient()) {
-      return grad_(p);
-    } else {
-      const FT h(h_), two_h(2 * h_);
-      const FT gx = (FT(f_(Point_3(p.x() + h, p.y(), p.z()))) - FT(f_(Point_3(p.x() - h, p.y(), p.z())))) / two_h;
-      const FT gy = (FT(f_(Point_3(p.x(), p.y() + h, p.z()))) - FT(f_(Point_3(p.x(), p.y() - h, p.z())))) / two_h;
-      const FT gz = (FT(f_(Point_3(p.x(), p.y(), p.z() + h))) - FT(f_(Point_3(p.x(), p.y(), p.z() - h)))) / two_h;
-      return Vector_3(gx, gy, gz);
-    }
-  }
+  Vector_3 gradient(const Point_3& p) const { return impl_.gradient(p); }
 
   /// Whether the gradient is analytic.
-  static constexpr bool has_analytic_gradient() { return !std::is_same<Gradient, internal::No_gradient>::value; }
+  static constexpr bool has_analytic_gradient() { return Impl::has_analytic_gradient(); }
 
   /// The function.
-  const Function& function() const { return f_; }
+  const Function& function() const { return impl_.function(); }
 
 private:
-  Function f_;
-  Gradient grad_{};
-  double h_;
+  using Impl = internal::Implicit_function<3, FT, Point_3, Vector_3, Function, Gradient>;
+  Impl impl_;
 };
 
 /*!
