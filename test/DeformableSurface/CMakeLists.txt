@@ -22,6 +22,7 @@ ds_add_test(test_implicit_field_3)
 ds_add_test(test_implicit_field_2)
 ds_add_test(test_differential_operators)
 ds_add_test(test_boundary_operators)
+ds_add_test(test_subdivision)
 
 # The installed package works for a consumer: install into a scratch prefix, then configure and
 # build a small out-of-tree project that calls find_package(DeformableSurface).

@@ -1,0 +1,195 @@
+// Copyright (c) 2026 DeformableSurface contributors.
+// Private helpers: the refinement hosts of the subdivision toolkit. They run the same sequence of
+// Euler operations as CGAL's PTQ and PQQ hosts (so that a mask gives the same mesh through either),
+// and in addition carry the sharp-edge tags over to the child edges and report every edge split.
+#ifndef CGAL_DEFORMABLE_SURFACE_INTERNAL_SUBDIVISION_HOSTS_H
+#define CGAL_DEFORMABLE_SURFACE_INTERNAL_SUBDIVISION_HOSTS_H
+
+#include <CGAL/Subdivision_method_3/internal/Euler_extensions.h>
+#include <CGAL/Subdivision_method_3/internal/subdivision_hosts_impl_3.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/Dynamic_property_map.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <cstddef>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Deformable_surface {
+namespace internal {
+
+/// The edge-tag map of a run without tags.
+struct No_edge_tags {};
+/// The vertex-tag map of a run without tags.
+struct No_vertex_tags {};
+
+template <class Tags, class Key>
+bool tag_of(const Tags& tags, const Key& k)
+{
+  if constexpr(std::is_same<Tags, No_edge_tags>::value || std::is_same<Tags, No_vertex_tags>::value) {
+    (void)tags, (void)k;
+    return false;
+  } else {
+    return static_cast<bool>(get(tags, k));
+  }
+}
+
+template <class Tags, class Key>
+void set_tag(Tags& tags, const Key& k, bool value)
+{
+  if constexpr(!std::is_same<Tags, No_edge_tags>::value && !std::is_same<Tags, No_vertex_tags>::value)
+    put(tags, k, value);
+  else
+    (void)tags, (void)k, (void)value;
+}
+
+/// Told of every edge split: `new_vertex` was inserted on the edge `(a, b)`.
+struct No_split_observer
+{
+  template <class V>
+  void operator()(V /*new_vertex*/, V /*a*/, V /*b*/) const {}
+};
+
+// Computes the edge points and the vertex points of one refinement step, in CGAL's order.
+template <class Mesh, class Mask, class Point>
+void compute_stencils(Mesh& m, Mask& mask,
+                      const std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor>& verts,
+                      const std::vector<typename boost::graph_traits<Mesh>::edge_descriptor>& edges_,
+                      std::vector<Point>& vertex_points, std::vector<Point>& edge_points)
+{
+  using vertex_descriptor = typename boost::graph_traits<Mesh>::vertex_descriptor;
+  auto slot = get(CGAL::dynamic_vertex_property_t<std::size_t>(), m);
+  for(std::size_t i = 0; i < verts.size(); ++i)
+    put(slot, verts[i], i);
+  std::vector<char> on_border(verts.size(), 0);
+  vertex_points.resize(verts.size());
+  edge_points.resize(edges_.size());
+  for(std::size_t i = 0; i < edges_.size(); ++i) {
+    const auto e = edges_[i];
+    if(!is_border(e, m)) {
+      mask.edge_node(halfedge(e, m), edge_points[i]);
+    } else {
+      auto h = halfedge(e, m);
+      if(is_border(h, m))
+        h = opposite(h, m);
+      const std::size_t v = get(slot, target(h, m));
+      on_border[v] = 1;
+      mask.border_node(h, edge_points[i], vertex_points[v]);
+    }
+  }
+  for(std::size_t i = 0; i < verts.size(); ++i)
+    if(!on_border[i])
+      mask.vertex_node(static_cast<vertex_descriptor>(verts[i]), vertex_points[i]);
+}
+
+// Splits every edge of `edges_` at a new vertex placed at `edge_points[i]`; both halves keep the
+// edge's tag. Returns the new vertices.
+template <class Mesh, class VPM, class Point, class EdgeTags, class SplitObserver>
+void split_all_edges(Mesh& m, VPM vpm, const std::vector<typename boost::graph_traits<Mesh>::edge_descriptor>& edges_,
+                     const std::vector<Point>& edge_points, EdgeTags& tags, SplitObserver& observer)
+{
+  namespace SI = CGAL::Subdivision_method_3::internal;
+  for(std::size_t i = 0; i < edges_.size(); ++i) {
+    const auto h = halfedge(edges_[i], m);
+    const auto a = source(h, m), b = target(h, m);
+    const bool sharp = tag_of(tags, edges_[i]);
+    const auto hv = SI::insert_vertex_return_edge(m, h); // points to the new vertex
+    const auto vh = target(hv, m);
+    put(vpm, vh, edge_points[i]);
+    set_tag(tags, edge(hv, m), sharp);
+    set_tag(tags, edge(next(hv, m), m), sharp);
+    observer(vh, a, b);
+  }
+}
+
+/// One step of primal triangle quadrisection with `mask`, as CGAL's `PTQ`, carrying the tags.
+template <class Mesh, class VPM, class Mask, class EdgeTags, class SplitObserver>
+void ptq_1step(Mesh& m, VPM vpm, Mask& mask, EdgeTags& tags, SplitObserver& observer)
+{
+  namespace SI = CGAL::Subdivision_method_3::internal;
+  using vertex_descriptor = typename boost::graph_traits<Mesh>::vertex_descriptor;
+  using edge_descriptor = typename boost::graph_traits<Mesh>::edge_descriptor;
+  using face_descriptor = typename boost::graph_traits<Mesh>::face_descriptor;
+  using Point = typename boost::property_traits<VPM>::value_type;
+
+  const std::vector<vertex_descriptor> verts(vertices(m).first, vertices(m).second);
+  const std::vector<face_descriptor> fs(faces(m).first, faces(m).second);
+  const std::vector<edge_descriptor> es(edges(m).first, edges(m).second);
+  SI::call_reserve(m, verts.size() + es.size(), 2 * 2 * es.size(), 4 * es.size() / 2);
+
+  std::vector<Point> vertex_points, edge_points;
+  compute_stencils(m, mask, verts, es, vertex_points, edge_points);
+  split_all_edges(m, vpm, es, edge_points, tags, observer);
+  for(face_descriptor f : fs) {
+    auto h = halfedge(f, m);
+    // the face is a hexagon: corner, new vertex, corner, ... starting at halfedge(f)
+    const auto e1 = next(h, m);
+    const auto e2 = next(next(e1, m), m);
+    const auto e3 = next(next(e2, m), m);
+    const auto n2 = SI::insert_edge(m, e1, e2);
+    const auto n3 = SI::insert_edge(m, n2, e3);
+    const auto n1 = SI::insert_edge(m, n3, e1);
+    set_tag(tags, edge(n1, m), false);
+    set_tag(tags, edge(n2, m), false);
+    set_tag(tags, edge(n3, m), false);
+  }
+  for(std::size_t i = 0; i < verts.size(); ++i)
+    put(vpm, verts[i], vertex_points[i]);
+}
+
+/// One step of primal quadrilateral quadrisection with `mask`, as CGAL's `PQQ`, carrying the tags.
+template <class Mesh, class VPM, class Mask, class EdgeTags, class SplitObserver>
+void pqq_1step(Mesh& m, VPM vpm, Mask& mask, EdgeTags& tags, SplitObserver& observer)
+{
+  namespace SI = CGAL::Subdivision_method_3::internal;
+  using vertex_descriptor = typename boost::graph_traits<Mesh>::vertex_descriptor;
+  using edge_descriptor = typename boost::graph_traits<Mesh>::edge_descriptor;
+  using face_descriptor = typename boost::graph_traits<Mesh>::face_descriptor;
+  using Point = typename boost::property_traits<VPM>::value_type;
+
+  const std::vector<vertex_descriptor> verts(vertices(m).first, vertices(m).second);
+  const std::vector<face_descriptor> fs(faces(m).first, faces(m).second);
+  const std::vector<edge_descriptor> es(edges(m).first, edges(m).second);
+  SI::call_reserve(m, verts.size() + es.size() + fs.size(), 4 * 2 * es.size(), 4 * es.size() / 2);
+
+  std::vector<Point> face_points(fs.size());
+  for(std::size_t i = 0; i < fs.size(); ++i)
+    mask.face_node(fs[i], face_points[i]);
+  std::vector<Point> vertex_points, edge_points;
+  compute_stencils(m, mask, verts, es, vertex_points, edge_points);
+  split_all_edges(m, vpm, es, edge_points, tags, observer);
+  for(std::size_t i = 0; i < fs.size(); ++i) {
+    // the face alternates corner and new vertex: join two new vertices, split that edge at the face
+    // point, then join the other new vertices to it (CGAL's circulation, step for step)
+    const auto h0 = halfedge(fs[i], m);
+    auto c = next(h0, m);
+    const auto e1 = c;
+    c = next(next(c, m), m);
+    const auto e2 = c;
+    c = next(c, m);
+    const auto newe = SI::insert_edge(m, e1, e2);
+    set_tag(tags, edge(newe, m), false);
+    auto newv = SI::insert_vertex_return_edge(m, newe);
+    set_tag(tags, edge(newv, m), false);
+    set_tag(tags, edge(next(newv, m), m), false);
+    newv = prev(opposite(newv, m), m);
+    put(vpm, target(newv, m), face_points[i]);
+    while(c != h0) {
+      c = next(c, m);
+      const auto e = c;
+      c = next(c, m);
+      set_tag(tags, edge(SI::insert_edge(m, e, newv), m), false);
+    }
+  }
+  for(std::size_t i = 0; i < verts.size(); ++i)
+    put(vpm, verts[i], vertex_points[i]);
+}
+
+} // namespace internal
+} // namespace Deformable_surface
+} // namespace CGAL
+
+#endif
