@@ -58,13 +58,14 @@ public:
   };
 
   Sharpness_classifier(const Mesh& m, EdgeSharpMap sharp, VertexCornerMap corners)
-    : m_(&m), sharp_(sharp), corners_(corners), info_(get(CGAL::dynamic_vertex_property_t<Info>(), m))
+    : m_(&m), sharp_(sharp), corners_(corners)
   {
     constexpr bool no_tags =
       std::is_same<EdgeSharpMap, No_edge_tags>::value && std::is_same<VertexCornerMap, No_vertex_tags>::value;
     trivial_ = no_tags && CGAL::is_closed(m);
     if(trivial_)
       return;
+    info_ = get(CGAL::dynamic_vertex_property_t<Info>(), m);
     for(vertex_descriptor v : vertices(m)) {
       Info info;
       std::size_t count = 0;
