@@ -2,7 +2,7 @@
 """Render a triangle mesh (OFF, PLY) or a point set (XYZ, PLY without faces) to a PNG.
 
     render.py INPUT OUTPUT.png [--view ELEV,AZIM] [--wireframe] [--color normal|height|uniform]
-              [--size W,H] [--title TEXT] [--point-size S] [--no-highlight]
+              [--size W,H] [--title TEXT] [--point-size S] [--no-highlight] [--zoom Z]
 
 Meshes are flat-shaded with a light at the camera; boundary edges (used by one face) are drawn in
 red and non-manifold edges (used by three faces or more) in blue, unless --no-highlight. Point sets
@@ -180,6 +180,7 @@ def main(argv):
     ap.add_argument("--title", default="")
     ap.add_argument("--point-size", type=float, default=0.0, help="marker size (default: from the number of points)")
     ap.add_argument("--no-highlight", action="store_true")
+    ap.add_argument("--zoom", type=float, default=1.2, help="magnification of the bounding cube")
     args = ap.parse_args(argv)
 
     try:
@@ -234,7 +235,7 @@ def main(argv):
     ax.set_xlim(c[0] - r, c[0] + r)
     ax.set_ylim(c[1] - r, c[1] + r)
     ax.set_zlim(c[2] - r, c[2] + r)
-    ax.set_box_aspect((1, 1, 1), zoom=1.35)
+    ax.set_box_aspect((1, 1, 1), zoom=args.zoom)
     ax.set_axis_off()
     if args.title:
         ax.set_title(args.title)

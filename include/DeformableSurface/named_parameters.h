@@ -15,6 +15,11 @@ namespace Deformable_surface {
 namespace internal_np {
 #define CGAL_DS_NAMED_PARAMETER_TAG(TAG, NAME) enum TAG { NAME };
 CGAL_DS_NAMED_PARAMETER_TAG(number_of_neighbors_t, number_of_neighbors)
+CGAL_DS_NAMED_PARAMETER_TAG(refinement_rule_t, refinement_rule)
+CGAL_DS_NAMED_PARAMETER_TAG(refinement_mode_t, refinement_mode)
+CGAL_DS_NAMED_PARAMETER_TAG(variance_threshold_t, variance_threshold)
+CGAL_DS_NAMED_PARAMETER_TAG(global_fraction_t, global_fraction)
+CGAL_DS_NAMED_PARAMETER_TAG(edge_split_visitor_t, edge_split_visitor)
 #undef CGAL_DS_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -37,6 +42,11 @@ CGAL_DS_NAMED_PARAMETER_TAG(number_of_neighbors_t, number_of_neighbors)
   | parameter | meaning | used by |
   |-----------|---------|---------|
   | `number_of_neighbors(k)` | the number `k` of nearest data points of a local estimate (tangent plane, distances) | `Point_set_field_3` |
+  | `refinement_rule(r)` | where the new vertices of a refinement go (`Refinement_rule`) | `refine_faces()`, `refine_by_fitting_error()` |
+  | `refinement_mode(m)` | global, adaptive or automatic refinement levels (`Refinement_mode`) | `refine_by_fitting_error()` |
+  | `variance_threshold(t)` | the fitting-error variance above which a face is refined | `refine_by_fitting_error()` |
+  | `global_fraction(f)` | in automatic mode, the fraction of faces above the threshold from which a level is global | `refine_by_fitting_error()` |
+  | `edge_split_visitor(v)` | called as `v(new_vertex, a, b)` for every edge `(a, b)` split, to interpolate vertex properties | the refinements of `subdivision.h` and `adaptive_refinement.h` |
 */
 namespace parameters {
 
@@ -66,6 +76,11 @@ using Default_named_parameters = CGAL::parameters::Default_named_parameters;
 
 /// \cond SKIP_IN_MANUAL
 CGAL_DS_NAMED_PARAMETER(number_of_neighbors_t, number_of_neighbors)
+CGAL_DS_NAMED_PARAMETER(refinement_rule_t, refinement_rule)
+CGAL_DS_NAMED_PARAMETER(refinement_mode_t, refinement_mode)
+CGAL_DS_NAMED_PARAMETER(variance_threshold_t, variance_threshold)
+CGAL_DS_NAMED_PARAMETER(global_fraction_t, global_fraction)
+CGAL_DS_NAMED_PARAMETER(edge_split_visitor_t, edge_split_visitor)
 /// \endcond
 
 } // namespace parameters

@@ -533,7 +533,8 @@ void run_tagged_subdivision(Mesh& m, const NamedParameters& np, const char* wher
   using Corners = std::decay_t<decltype(corners)>;
   if(!Quads && !CGAL::is_triangle_mesh(m))
     throw_invalid_argument(where, "the mesh is not a triangle mesh");
-  No_split_observer observer;
+  auto observer = choose_parameter(get_parameter(np, Deformable_surface::internal_np::edge_split_visitor),
+                                   No_split_observer());
   for(unsigned level = 0; level < levels; ++level) {
     Mask<Mesh, VPM, Sharp, Corners> mask(&m, vpm, sharp, corners);
     if constexpr(Quads)
@@ -585,6 +586,12 @@ struct Butterfly_adapter : Modified_butterfly_mask_3<Mesh, VPM>
       \cgalParamDescription{the vertices tagged as corners (kept fixed)}
       \cgalParamType{a model of `ReadablePropertyMap` from vertices to `bool`}
       \cgalParamDefault{none: corners are the vertices with three sharp edges or more}
+    \cgalParamNEnd
+    \cgalParamNBegin{edge_split_visitor}
+      \cgalParamDescription{called as `visitor(new_vertex, a, b)` for every edge `(a, b)` split, before
+                            the vertex positions of the level are updated: to interpolate vertex properties}
+      \cgalParamType{a callable}
+      \cgalParamDefault{none}
     \cgalParamNEnd
   \cgalNamedParamsEnd
 

@@ -23,6 +23,7 @@ ds_add_test(test_implicit_field_2)
 ds_add_test(test_differential_operators)
 ds_add_test(test_boundary_operators)
 ds_add_test(test_subdivision)
+ds_add_test(test_adaptive_refinement)
 
 # The installed package works for a consumer: install into a scratch prefix, then configure and
 # build a small out-of-tree project that calls find_package(DeformableSurface).
