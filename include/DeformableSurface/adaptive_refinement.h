@@ -88,12 +88,6 @@ struct Fitting_refinement_report
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-template <class Point>
-Point midpoint_of(const Point& a, const Point& b)
-{
-  return Point((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2);
-}
-
 struct Identity_projection
 {
   template <class P>

@@ -140,6 +140,31 @@ private:
 };
 
 template <class Point>
+Point midpoint_of(const Point& a, const Point& b)
+{
+  return Point((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2);
+}
+
+// The sharp vertex rules shared by the masks: a corner stays, a crease vertex takes (1/8, 3/4, 1/8)
+// along its two sharp edges. Returns false for smooth and dart vertices (the scheme's own rule).
+template <class Classifier, class VPM, class Vertex, class Point>
+bool sharp_vertex_rule(const Classifier& classifier, const VPM& vpm, Vertex v, Point& pt)
+{
+  const auto info = classifier.info(v);
+  const auto& s = get(vpm, v);
+  if(info.type == Vertex_sharpness::CORNER) {
+    pt = s;
+    return true;
+  }
+  if(info.type != Vertex_sharpness::CREASE)
+    return false;
+  const auto& a = get(vpm, info.n1);
+  const auto& b = get(vpm, info.n2);
+  pt = Point((a[0] + 6 * s[0] + b[0]) / 8, (a[1] + 6 * s[1] + b[1]) / 8, (a[2] + 6 * s[2] + b[2]) / 8);
+  return true;
+}
+
+template <class Point>
 Point weighted_point(const Point& a, double wa, const Point& b, double wb, const Point& c, double wc,
                      const Point& d, double wd)
 {
@@ -211,7 +236,7 @@ public:
     const auto& vpm = this->vpmap;
     const auto p1 = get(vpm, target(h, m)), p2 = get(vpm, source(h, m));
     if(classifier_.is_sharp(edge(h, m))) {
-      pt = Point((p1[0] + p2[0]) / 2, (p1[1] + p2[1]) / 2, (p1[2] + p2[2]) / 2);
+      pt = internal::midpoint_of(p1, p2);
       return;
     }
     const auto t1 = classifier_.type(target(h, m)), t2 = classifier_.type(source(h, m));
@@ -240,9 +265,8 @@ public:
   /// The new position of the interior vertex `v`.
   void vertex_node(vertex_descriptor v, Point& pt)
   {
-    if(classifier_.trivial())
-      return Base::vertex_node(v, pt);
-    sharp_vertex_node(v, pt);
+    if(classifier_.trivial() || !internal::sharp_vertex_rule(classifier_, this->vpmap, v, pt))
+      Base::vertex_node(v, pt);
   }
 
   /// The new vertex of the border edge of `h` (`h` is the edge's interior halfedge) and the new
@@ -250,9 +274,8 @@ public:
   void border_node(halfedge_descriptor h, Point& ept, Point& vpt)
   {
     const Mesh& m = *(this->pmesh);
-    const auto p1 = get(this->vpmap, target(h, m)), p2 = get(this->vpmap, source(h, m));
-    ept = Point((p1[0] + p2[0]) / 2, (p1[1] + p2[1]) / 2, (p1[2] + p2[2]) / 2);
-    sharp_vertex_node(target(h, m), vpt);
+    ept = internal::midpoint_of(get(this->vpmap, target(h, m)), get(this->vpmap, source(h, m)));
+    vertex_node(target(h, m), vpt);
   }
 
 private:
@@ -263,25 +286,6 @@ private:
     const double k = double((std::max)(sector.first, std::size_t(1)));
     const double theta = t == Vertex_sharpness::CORNER ? sector.second / k : CGAL_PI / k;
     return 0.5 - 0.25 * std::cos(theta);
-  }
-
-  void sharp_vertex_node(vertex_descriptor v, Point& pt)
-  {
-    const auto info = classifier_.info(v);
-    const auto& s = get(this->vpmap, v);
-    switch(info.type) {
-    case Vertex_sharpness::CORNER:
-      pt = s;
-      return;
-    case Vertex_sharpness::CREASE: {
-      const auto& a = get(this->vpmap, info.n1);
-      const auto& b = get(this->vpmap, info.n2);
-      pt = Point((a[0] + 6 * s[0] + b[0]) / 8, (a[1] + 6 * s[1] + b[1]) / 8, (a[2] + 6 * s[2] + b[2]) / 8);
-      return;
-    }
-    default:
-      Base::vertex_node(v, pt);
-    }
   }
 
   Classifier classifier_;
@@ -472,8 +476,7 @@ public:
   {
     const Mesh& m = *(this->pmesh);
     if(!classifier_.trivial() && classifier_.is_sharp(edge(h, m))) {
-      const auto p1 = get(this->vpmap, target(h, m)), p2 = get(this->vpmap, source(h, m));
-      pt = Point((p1[0] + p2[0]) / 2, (p1[1] + p2[1]) / 2, (p1[2] + p2[2]) / 2);
+      pt = internal::midpoint_of(get(this->vpmap, target(h, m)), get(this->vpmap, source(h, m)));
       return;
     }
     Base::edge_node(h, pt);
@@ -482,36 +485,19 @@ public:
   /// The new position of the interior vertex `v`.
   void vertex_node(vertex_descriptor v, Point& pt)
   {
-    if(classifier_.trivial())
-      return Base::vertex_node(v, pt);
-    sharp_vertex_node(v, pt);
+    if(classifier_.trivial() || !internal::sharp_vertex_rule(classifier_, this->vpmap, v, pt))
+      Base::vertex_node(v, pt);
   }
 
   /// The new vertex of the border edge of `h` and the new position of `target(h)`.
   void border_node(halfedge_descriptor h, Point& ept, Point& vpt)
   {
     const Mesh& m = *(this->pmesh);
-    const auto p1 = get(this->vpmap, target(h, m)), p2 = get(this->vpmap, source(h, m));
-    ept = Point((p1[0] + p2[0]) / 2, (p1[1] + p2[1]) / 2, (p1[2] + p2[2]) / 2);
-    sharp_vertex_node(target(h, m), vpt);
+    ept = internal::midpoint_of(get(this->vpmap, target(h, m)), get(this->vpmap, source(h, m)));
+    vertex_node(target(h, m), vpt);
   }
 
 private:
-  void sharp_vertex_node(vertex_descriptor v, Point& pt)
-  {
-    const auto info = classifier_.info(v);
-    const auto& s = get(this->vpmap, v);
-    if(info.type == Vertex_sharpness::CORNER) {
-      pt = s;
-    } else if(info.type == Vertex_sharpness::CREASE) {
-      const auto& a = get(this->vpmap, info.n1);
-      const auto& b = get(this->vpmap, info.n2);
-      pt = Point((a[0] + 6 * s[0] + b[0]) / 8, (a[1] + 6 * s[1] + b[1]) / 8, (a[2] + 6 * s[2] + b[2]) / 8);
-    } else {
-      Base::vertex_node(v, pt);
-    }
-  }
-
   internal::Sharpness_classifier<Mesh, EdgeSharpMap, VertexCornerMap> classifier_;
 };
 

@@ -245,6 +245,15 @@ TEST_CASE("Catmull-Clark with creases keeps tagged edges sharp", "[subdivision]"
   CHECK(sharp_count == 12 * 8);
   for(auto v : m.vertices())
     CHECK(axes_on_cube(m.point(v)) >= 1);
+  // the mask in CGAL's PQQ host gives the package's first level
+  Mesh via_cgal = cube<Epick>(false), via_ds = cube<Epick>(false);
+  auto sharp_cgal = via_cgal.add_property_map<Mesh::Edge_index, bool>("e:sharp", true).first;
+  auto sharp_ds = via_ds.add_property_map<Mesh::Edge_index, bool>("e:sharp", true).first;
+  SM3::PQQ(via_cgal, DS::Crease_catmull_clark_mask_3<Mesh, Mesh::Property_map<Mesh::Vertex_index, Epick::Point_3>,
+                                                     decltype(sharp_cgal)>(&via_cgal, via_cgal.points(), sharp_cgal));
+  DS::crease_catmull_clark_subdivision(via_ds, CGAL::parameters::edge_is_constrained_map(sharp_ds));
+  CHECK(max_vertex_difference(via_cgal, via_ds) < 1e-15);
+  CHECK(same_faces(via_cgal, via_ds));
   // a triangle mesh refines into a valid quad mesh
   Mesh belt = cube<Epick>(false);
   CGAL::Polygon_mesh_processing::triangulate_faces(belt);
