@@ -20,6 +20,8 @@ CGAL_DS_NAMED_PARAMETER_TAG(refinement_mode_t, refinement_mode)
 CGAL_DS_NAMED_PARAMETER_TAG(variance_threshold_t, variance_threshold)
 CGAL_DS_NAMED_PARAMETER_TAG(global_fraction_t, global_fraction)
 CGAL_DS_NAMED_PARAMETER_TAG(edge_split_visitor_t, edge_split_visitor)
+CGAL_DS_NAMED_PARAMETER_TAG(maximum_edge_length_t, maximum_edge_length)
+CGAL_DS_NAMED_PARAMETER_TAG(minimum_edge_length_t, minimum_edge_length)
 #undef CGAL_DS_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -46,7 +48,8 @@ CGAL_DS_NAMED_PARAMETER_TAG(edge_split_visitor_t, edge_split_visitor)
   | `refinement_mode(m)` | global, adaptive or automatic refinement levels (`Refinement_mode`) | `refine_by_fitting_error()` |
   | `variance_threshold(t)` | the fitting-error variance above which a face is refined | `refine_by_fitting_error()` |
   | `global_fraction(f)` | in automatic mode, the fraction of faces above the threshold from which a level is global | `refine_by_fitting_error()` |
-  | `edge_split_visitor(v)` | called as `v(new_vertex, a, b)` for every edge `(a, b)` split, to interpolate vertex properties | the refinements of `subdivision.h` and `adaptive_refinement.h` |
+  | `maximum_edge_length(l)`, `minimum_edge_length(l)` | edges longer are split, shorter collapsed | `relax_mesh_region()` |
+  | `edge_split_visitor(v)` | called as `v(new_vertex, a, b)` for every edge `(a, b)` split, to interpolate vertex properties | the refinements of `subdivision.h` and `adaptive_refinement.h`, `relax_mesh_region()` |
 */
 namespace parameters {
 
@@ -81,6 +84,8 @@ CGAL_DS_NAMED_PARAMETER(refinement_mode_t, refinement_mode)
 CGAL_DS_NAMED_PARAMETER(variance_threshold_t, variance_threshold)
 CGAL_DS_NAMED_PARAMETER(global_fraction_t, global_fraction)
 CGAL_DS_NAMED_PARAMETER(edge_split_visitor_t, edge_split_visitor)
+CGAL_DS_NAMED_PARAMETER(maximum_edge_length_t, maximum_edge_length)
+CGAL_DS_NAMED_PARAMETER(minimum_edge_length_t, minimum_edge_length)
 /// \endcond
 
 } // namespace parameters

@@ -1,0 +1,362 @@
+// Copyright (c) 2026 DeformableSurface contributors.
+#ifndef CGAL_DEFORMABLE_SURFACE_MESH_RELAXATION_H
+#define CGAL_DEFORMABLE_SURFACE_MESH_RELAXATION_H
+
+/// \file mesh_relaxation.h
+/// Relaxation of a region of a triangle mesh: edge split, edge collapse, valence-driven edge flips
+/// and tangential smoothing, the mesh optimisation that the deforming models run after each step.
+
+#include <DeformableSurface/internal/checks.h>
+#include <DeformableSurface/internal/subdivision_hosts.h>
+#include <DeformableSurface/named_parameters.h>
+
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Kernel/global_functions_3.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <cmath>
+#include <cstddef>
+#include <iterator>
+#include <limits>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Deformable_surface {
+
+/*!
+  \ingroup PkgDeformableSurfaceRelaxation
+  What `relax_mesh_region()` did.
+*/
+struct Relaxation_report
+{
+  std::size_t splits = 0;    ///< edges split at their midpoint
+  std::size_t collapses = 0; ///< edges collapsed
+  std::size_t flips = 0;     ///< edges flipped
+  std::size_t smoothed = 0;  ///< vertex moves of the tangential smoothing
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+template <class Vector>
+double length_of(const Vector& v)
+{
+  return std::sqrt(CGAL::to_double(v.squared_length()));
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgDeformableSurfaceRelaxation
+
+  Relaxes the faces of `face_range` (a region of the triangle mesh `tm`, which grows with the faces
+  the operations create), as in the 2.5D active contour's relaxation step (after Kobbelt et al.):
+
+  1. every edge of the region longer than `maximum_edge_length` is split at its midpoint (the
+     halves are split again until short enough), with the faces on both sides;
+  2. every edge shorter than `minimum_edge_length` is collapsed when the link condition holds,
+     no face folds over, no new edge gets longer than `maximum_edge_length`, and at most one of its
+     vertices is constrained or on the border (the surviving vertex takes that one's position,
+     else the midpoint; the edge is left when the vertex that `CGAL::Euler::collapse_edge()` would
+     remove is constrained);
+  3. every interior edge is flipped when that lowers `sum (valence - target)^2` over its four
+     vertices (target 6 inside, 4 on the border) and folds no face;
+  4. `number_of_relaxation_steps` rounds of tangential smoothing move every free vertex of the
+     region towards the centroid of its neighbours, within its tangent plane (the normal component
+     of the move is removed, so the shape is kept).
+
+  Constrained vertices never move and are never removed; constrained edges are never collapsed or
+  flipped (they may be split: both halves stay constrained). Faces outside the region are not
+  changed, except the ones across a split edge of the region's border, which are split in two.
+
+  \tparam TriangleMesh a model of `MutableFaceGraph` with triangle faces.
+  \tparam FaceRange a range of `boost::graph_traits<TriangleMesh>::%face_descriptor`.
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{maximum_edge_length}
+      \cgalParamDescription{edges longer than this are split}
+      \cgalParamType{`double`}
+      \cgalParamDefault{no split}
+    \cgalParamNEnd
+    \cgalParamNBegin{minimum_edge_length}
+      \cgalParamDescription{edges shorter than this are collapsed}
+      \cgalParamType{`double`}
+      \cgalParamDefault{no collapse}
+      \cgalParamExtra{must be below half of `maximum_edge_length`, so that a collapse cannot undo a split}
+    \cgalParamNEnd
+    \cgalParamNBegin{do_flip}
+      \cgalParamDescription{whether to flip edges for valence}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`true`}
+    \cgalParamNEnd
+    \cgalParamNBegin{number_of_relaxation_steps}
+      \cgalParamDescription{rounds of tangential smoothing}
+      \cgalParamType{`unsigned int`}
+      \cgalParamDefault{0}
+    \cgalParamNEnd
+    \cgalParamNBegin{vertex_is_constrained_map}
+      \cgalParamDescription{vertices that must not move nor be removed}
+      \cgalParamType{a model of `ReadablePropertyMap` from vertices to `bool`}
+      \cgalParamDefault{none}
+    \cgalParamNEnd
+    \cgalParamNBegin{edge_is_constrained_map}
+      \cgalParamDescription{edges that must not be collapsed nor flipped}
+      \cgalParamType{a model of `ReadWritePropertyMap` from edges to `bool`}
+      \cgalParamDefault{none}
+    \cgalParamNEnd
+    \cgalParamNBegin{edge_split_visitor}
+      \cgalParamDescription{called as `visitor(new_vertex, a, b)` for every edge `(a, b)` split}
+      \cgalParamType{a callable}
+      \cgalParamDefault{none}
+    \cgalParamNEnd
+    \cgalParamNBegin{vertex_point_map}
+      \cgalParamDescription{a property map associating points to the vertices of `tm`}
+      \cgalParamType{a model of `ReadWritePropertyMap`}
+      \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  \throws std::invalid_argument if `tm` is not a triangle mesh, a length is not positive, or
+  `minimum_edge_length` is not below half of `maximum_edge_length` (the mesh is unchanged).
+*/
+template <class TriangleMesh, class FaceRange, class NamedParameters = parameters::Default_named_parameters>
+Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_range,
+                                    const NamedParameters& np = parameters::default_values())
+{
+  namespace SI = CGAL::Subdivision_method_3::internal;
+  using GT = boost::graph_traits<TriangleMesh>;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using edge_descriptor = typename GT::edge_descriptor;
+  using face_descriptor = typename GT::face_descriptor;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  constexpr const char* where = "relax_mesh_region";
+
+  const double inf = std::numeric_limits<double>::infinity();
+  const double max_len = choose_parameter(get_parameter(np, internal_np::maximum_edge_length), inf);
+  const double min_len = choose_parameter(get_parameter(np, internal_np::minimum_edge_length), 0.0);
+  const bool do_flip = choose_parameter(get_parameter(np, CGAL::internal_np::do_flip), true);
+  const unsigned smoothing = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_relaxation_steps), 0u);
+  if(!(max_len > 0))
+    internal::throw_invalid_argument(where, "parameter 'maximum_edge_length' must be positive");
+  internal::check_non_negative(min_len, where, "minimum_edge_length");
+  if(!(min_len < 0.5 * max_len))
+    internal::throw_invalid_argument(where, "parameter 'minimum_edge_length' must be below half of 'maximum_edge_length'");
+  if(!CGAL::is_triangle_mesh(tm))
+    internal::throw_invalid_argument(where, "the mesh is not a triangle mesh");
+
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_property_map(CGAL::vertex_point, tm));
+  const auto fixed = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained), internal::No_vertex_tags());
+  auto locked = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained), internal::No_edge_tags());
+  auto observer = choose_parameter(get_parameter(np, internal_np::edge_split_visitor), internal::No_split_observer());
+  using Point = typename boost::property_traits<decltype(vpm)>::value_type;
+  using Vector = typename CGAL::Kernel_traits<Point>::Kernel::Vector_3;
+
+  Relaxation_report report;
+  auto in_region = get(CGAL::dynamic_face_property_t<bool>(), tm);
+  for(face_descriptor f : faces(tm))
+    put(in_region, f, false);
+  for(face_descriptor f : face_range)
+    put(in_region, f, true);
+  auto region_edge = [&](edge_descriptor e) {
+    const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
+    return (!is_border(h, tm) && get(in_region, face(h, tm))) || (!is_border(o, tm) && get(in_region, face(o, tm)));
+  };
+  auto is_fixed = [&](vertex_descriptor v) { return internal::tag_of(fixed, v); };
+  auto len = [&](halfedge_descriptor h) { return internal::length_of(Vector(get(vpm, source(h, tm)), get(vpm, target(h, tm)))); };
+  auto face_normal = [&](const Point& a, const Point& b, const Point& c) { return CGAL::cross_product(b - a, c - a); };
+
+  // 1. splits, longest edge first: a new edge (a median) is never longer than the longest edge of
+  // its face, so the longest length only decreases and the splits end (splitting in any order can
+  // chase a diagonal forever)
+  if(max_len < inf) {
+    using Item = std::pair<double, edge_descriptor>;
+    auto shorter = [](const Item& x, const Item& y) { return x.first < y.first; };
+    std::priority_queue<Item, std::vector<Item>, decltype(shorter)> queue(shorter);
+    auto push = [&](edge_descriptor e) {
+      const double l = len(halfedge(e, tm));
+      if(l > max_len)
+        queue.emplace(l, e);
+    };
+    for(edge_descriptor e : edges(tm))
+      if(region_edge(e))
+        push(e);
+    while(!queue.empty()) {
+      const Item item = queue.top();
+      queue.pop();
+      const edge_descriptor e = item.second;
+      const halfedge_descriptor h = halfedge(e, tm);
+      if(len(h) != item.first)
+        continue; // stale
+      const vertex_descriptor a = source(h, tm), b = target(h, tm);
+      const bool was_locked = internal::tag_of(locked, e);
+      const Point mid((get(vpm, a)[0] + get(vpm, b)[0]) / 2, (get(vpm, a)[1] + get(vpm, b)[1]) / 2,
+                      (get(vpm, a)[2] + get(vpm, b)[2]) / 2);
+      const halfedge_descriptor hv = SI::insert_vertex_return_edge(tm, h); // (a -> v)
+      const vertex_descriptor v = target(hv, tm);
+      put(vpm, v, mid);
+      const edge_descriptor half1 = edge(hv, tm), half2 = edge(next(hv, tm), tm);
+      internal::set_tag(locked, half1, was_locked);
+      internal::set_tag(locked, half2, was_locked);
+      observer(v, a, b);
+      ++report.splits;
+      // triangulate the faces on both sides from the new vertex
+      for(halfedge_descriptor g : {hv, opposite(next(hv, tm), tm)}) {
+        if(is_border(g, tm))
+          continue;
+        const bool region = get(in_region, face(g, tm));
+        const halfedge_descriptor n = SI::insert_edge(tm, g, next(next(g, tm), tm));
+        internal::set_tag(locked, edge(n, tm), false);
+        put(in_region, face(n, tm), region);
+        put(in_region, face(opposite(n, tm), tm), region);
+        if(region)
+          push(edge(n, tm));
+      }
+      push(half1);
+      push(half2);
+    }
+  }
+
+  // 2. collapses
+  if(min_len > 0) {
+    std::vector<edge_descriptor> candidates;
+    for(edge_descriptor e : edges(tm))
+      if(region_edge(e) && len(halfedge(e, tm)) < min_len)
+        candidates.push_back(e);
+    auto removed = get(CGAL::dynamic_edge_property_t<bool>(), tm);
+    for(edge_descriptor e : edges(tm))
+      put(removed, e, false);
+    for(edge_descriptor e : candidates) {
+      if(get(removed, e))
+        continue;
+      const halfedge_descriptor h = halfedge(e, tm);
+      if(len(h) >= min_len || internal::tag_of(locked, e) || !CGAL::Euler::does_satisfy_link_condition(e, tm))
+        continue;
+      const vertex_descriptor a = source(h, tm), b = target(h, tm);
+      // collapse_edge keeps b = target(h): a constrained vertex must not be a
+      const bool ka = is_fixed(a) || bool(CGAL::is_border(a, tm)), kb = is_fixed(b) || bool(CGAL::is_border(b, tm));
+      if((ka && kb) || is_fixed(a))
+        continue;
+      const Point target_point = ka ? get(vpm, a) : kb ? get(vpm, b)
+                                                       : Point((get(vpm, a)[0] + get(vpm, b)[0]) / 2,
+                                                               (get(vpm, a)[1] + get(vpm, b)[1]) / 2,
+                                                               (get(vpm, a)[2] + get(vpm, b)[2]) / 2);
+      // the faces around a and b that survive: no fold, no long edge
+      bool ok = true;
+      for(vertex_descriptor moving : {a, b}) {
+        for(halfedge_descriptor g : CGAL::halfedges_around_target(halfedge(moving, tm), tm)) {
+          if(is_border(g, tm))
+            continue;
+          const vertex_descriptor p = source(g, tm), q = target(next(g, tm), tm);
+          if(p == a || p == b || q == a || q == b)
+            continue; // a face of the edge: it disappears
+          const Point& pp = get(vpm, p);
+          const Point& qq = get(vpm, q);
+          const Vector before = face_normal(pp, get(vpm, moving), qq);
+          const Vector after = face_normal(pp, target_point, qq);
+          if(CGAL::to_double(before * after) <= 0 || internal::length_of(Vector(pp, target_point)) > max_len)
+            ok = false;
+        }
+      }
+      if(!ok)
+        continue;
+      // the edges of the two faces of e that disappear with it
+      for(halfedge_descriptor g : {h, opposite(h, tm)})
+        if(!is_border(g, tm)) {
+          put(removed, edge(next(g, tm), tm), true);
+          put(removed, edge(prev(g, tm), tm), true);
+        }
+      const vertex_descriptor kept = CGAL::Euler::collapse_edge(e, tm);
+      put(vpm, kept, target_point);
+      ++report.collapses;
+    }
+  }
+
+  // 3. flips for valence
+  if(do_flip) {
+    auto target_valence = [&](vertex_descriptor v) { return CGAL::is_border(v, tm) ? 4 : 6; };
+    auto dev = [&](vertex_descriptor v, int delta) {
+      const int d = int(degree(v, tm)) + delta - target_valence(v);
+      return d * d;
+    };
+    for(int round = 0; round < 3; ++round) {
+      std::size_t flipped = 0;
+      std::vector<edge_descriptor> es;
+      for(edge_descriptor e : edges(tm))
+        if(region_edge(e) && !is_border(e, tm) && !internal::tag_of(locked, e))
+          es.push_back(e);
+      for(edge_descriptor e : es) {
+        const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
+        const vertex_descriptor a = source(h, tm), b = target(h, tm);
+        const vertex_descriptor c = target(next(h, tm), tm), d = target(next(o, tm), tm);
+        if(c == d || degree(a, tm) <= 3 || degree(b, tm) <= 3)
+          continue;
+        if(halfedge(c, d, tm).second)
+          continue; // the flipped edge exists already
+        const int before = dev(a, 0) + dev(b, 0) + dev(c, 0) + dev(d, 0);
+        const int after = dev(a, -1) + dev(b, -1) + dev(c, 1) + dev(d, 1);
+        if(after >= before)
+          continue;
+        // no fold: the two new faces (c, d, b) and (d, c, a) keep the orientation of the old ones
+        const Point &pa = get(vpm, a), &pb = get(vpm, b), &pc = get(vpm, c), &pd = get(vpm, d);
+        const Vector n_old = face_normal(pa, pb, pc) + face_normal(pb, pa, pd);
+        const Vector n1 = face_normal(pc, pd, pb), n2 = face_normal(pd, pc, pa);
+        if(CGAL::to_double(n1 * n_old) <= 0 || CGAL::to_double(n2 * n_old) <= 0 ||
+           CGAL::to_double(n1 * n2) <= 0)
+          continue;
+        const bool region = get(in_region, face(h, tm)) || get(in_region, face(o, tm));
+        CGAL::Euler::flip_edge(h, tm);
+        put(in_region, face(h, tm), region);
+        put(in_region, face(opposite(h, tm), tm), region);
+        ++flipped;
+      }
+      report.flips += flipped;
+      if(flipped == 0)
+        break;
+    }
+  }
+
+  // 4. tangential smoothing
+  for(unsigned step = 0; step < smoothing; ++step) {
+    std::vector<std::pair<vertex_descriptor, Point> > moves;
+    for(vertex_descriptor v : vertices(tm)) {
+      if(is_fixed(v) || CGAL::is_border(v, tm) || halfedge(v, tm) == GT::null_halfedge())
+        continue;
+      bool touches_region = false, touches_locked = false;
+      Vector normal = CGAL::NULL_VECTOR;
+      Vector sum = CGAL::NULL_VECTOR;
+      std::size_t n = 0;
+      const Point& p = get(vpm, v);
+      for(halfedge_descriptor g : CGAL::halfedges_around_target(halfedge(v, tm), tm)) {
+        touches_region = touches_region || get(in_region, face(g, tm));
+        touches_locked = touches_locked || internal::tag_of(locked, edge(g, tm));
+        sum = sum + (get(vpm, source(g, tm)) - p);
+        normal = normal + face_normal(get(vpm, source(g, tm)), p, get(vpm, target(next(g, tm), tm)));
+        ++n;
+      }
+      if(!touches_region || touches_locked || n == 0)
+        continue;
+      Vector move = sum / double(n);
+      const double nl2 = CGAL::to_double(normal.squared_length());
+      if(nl2 > 0)
+        move = move - (CGAL::to_double(move * normal) / nl2) * normal;
+      moves.emplace_back(v, p + 0.5 * move);
+    }
+    for(const auto& m : moves)
+      put(vpm, m.first, m.second);
+    report.smoothed += moves.size();
+  }
+  return report;
+}
+
+} // namespace Deformable_surface
+} // namespace CGAL
+
+#endif
