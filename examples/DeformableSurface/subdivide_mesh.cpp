@@ -8,11 +8,13 @@
 #include "example_support.h"
 
 #include <DeformableSurface/subdivision.h>
+#include <DeformableSurface/visitor.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <cstdlib>
+#include <functional>
 #include <fstream>
 #include <iostream>
 
@@ -49,7 +51,8 @@ int main(int argc, char** argv)
     std::size_t sharp_edges = 0;
     if(angle > 0 && CGAL::is_triangle_mesh(mesh))
       sharp_edges = DS::sharp_edges_by_dihedral_angle(mesh, angle, sharp);
-    const auto np = CGAL::parameters::number_of_iterations(levels).edge_is_constrained_map(sharp);
+    DS::Progress_bar_visitor progress(std::cerr, scheme);
+    const auto np = CGAL::parameters::number_of_iterations(levels).edge_is_constrained_map(sharp).visitor(std::ref(progress));
     if(scheme == "loop")
       DS::piecewise_smooth_loop_subdivision(mesh, np);
     else if(scheme == "butterfly")

@@ -9,6 +9,7 @@
 #include <DeformableSurface/internal/checks.h>
 #include <DeformableSurface/internal/subdivision_hosts.h>
 #include <DeformableSurface/named_parameters.h>
+#include <DeformableSurface/visitor.h>
 
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/Kernel/global_functions_3.h>
@@ -521,13 +522,22 @@ void run_tagged_subdivision(Mesh& m, const NamedParameters& np, const char* wher
     throw_invalid_argument(where, "the mesh is not a triangle mesh");
   auto observer = choose_parameter(get_parameter(np, Deformable_surface::internal_np::edge_split_visitor),
                                    No_split_observer());
+  auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor), Default_visitor());
+  Step_report report;
+  report.maximum_iterations = levels;
+  report.phase = "subdividing";
   for(unsigned level = 0; level < levels; ++level) {
     Mask<Mesh, VPM, Sharp, Corners> mask(&m, vpm, sharp, corners);
     if constexpr(Quads)
       pqq_1step(m, vpm, mask, sharp, observer);
     else
       ptq_1step(m, vpm, mask, sharp, observer);
+    report.iteration = level + 1;
+    report.active = static_cast<std::size_t>(num_faces(m));
+    if(!visit_step(visitor, report))
+      break;
   }
+  visit_finish(visitor, report);
 }
 
 // The butterfly mask under the interface of the tagged masks (it has no sharp rules).
@@ -557,6 +567,12 @@ struct Butterfly_adapter : Modified_butterfly_mask_3<Mesh, VPM>
       \cgalParamDescription{the number of refinement levels}
       \cgalParamType{`unsigned int`}
       \cgalParamDefault{1}
+    \cgalParamNEnd
+    \cgalParamNBegin{visitor}
+      \cgalParamDescription{called after each level with a `Step_report` (`iteration` = levels done,
+                            `active` = faces); returning `false` stops after that level}
+      \cgalParamType{a model of `Visitor`}
+      \cgalParamDefault{`Default_visitor`}
     \cgalParamNEnd
     \cgalParamNBegin{vertex_point_map}
       \cgalParamDescription{a property map associating points to the vertices of `tm`}
@@ -601,6 +617,12 @@ void piecewise_smooth_loop_subdivision(TriangleMesh& tm, const NamedParameters& 
       \cgalParamType{`unsigned int`}
       \cgalParamDefault{1}
     \cgalParamNEnd
+    \cgalParamNBegin{visitor}
+      \cgalParamDescription{called after each level with a `Step_report` (`iteration` = levels done,
+                            `active` = faces); returning `false` stops after that level}
+      \cgalParamType{a model of `Visitor`}
+      \cgalParamDefault{`Default_visitor`}
+    \cgalParamNEnd
     \cgalParamNBegin{vertex_point_map}
       \cgalParamDescription{a property map associating points to the vertices of `tm`}
       \cgalParamType{a model of `ReadWritePropertyMap`}
@@ -630,6 +652,12 @@ void modified_butterfly_subdivision(TriangleMesh& tm, const NamedParameters& np 
       \cgalParamDescription{the number of refinement levels}
       \cgalParamType{`unsigned int`}
       \cgalParamDefault{1}
+    \cgalParamNEnd
+    \cgalParamNBegin{visitor}
+      \cgalParamDescription{called after each level with a `Step_report` (`iteration` = levels done,
+                            `active` = faces); returning `false` stops after that level}
+      \cgalParamType{a model of `Visitor`}
+      \cgalParamDefault{`Default_visitor`}
     \cgalParamNEnd
     \cgalParamNBegin{vertex_point_map}
       \cgalParamDescription{a property map associating points to the vertices of `pm`}

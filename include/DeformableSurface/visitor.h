@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <ostream>
@@ -69,31 +70,41 @@ struct Has_on_topology_change<
   V, std::void_t<decltype(std::declval<V&>().on_topology_change(std::declval<const Step_report&>()))> >
   : std::true_type {};
 
+// A visitor passed as std::ref(v) (to keep its state with the caller) is used as v.
+template <class V>
+V& unwrap_visitor(V& v) { return v; }
+template <class V>
+V& unwrap_visitor(std::reference_wrapper<V>& v) { return v.get(); }
+template <class V>
+V& unwrap_visitor(const std::reference_wrapper<V>& v) { return v.get(); }
+
 /// Calls `visitor(report)`; `true` means go on.
 template <class Visitor>
 bool visit_step(Visitor& visitor, const Step_report& report)
 {
-  return static_cast<bool>(visitor(report));
+  return static_cast<bool>(unwrap_visitor(visitor)(report));
 }
 
 /// Calls `visitor.on_finish(report)` when the visitor has that hook.
 template <class Visitor>
 void visit_finish(Visitor& visitor, const Step_report& report)
 {
-  if constexpr(Has_on_finish<Visitor>::value)
-    visitor.on_finish(report);
+  auto& v = unwrap_visitor(visitor);
+  if constexpr(Has_on_finish<std::remove_reference_t<decltype(v)> >::value)
+    v.on_finish(report);
   else
-    (void)report, (void)visitor;
+    (void)report, (void)v;
 }
 
 /// Calls `visitor.on_topology_change(report)` when the visitor has that hook.
 template <class Visitor>
 void visit_topology_change(Visitor& visitor, const Step_report& report)
 {
-  if constexpr(Has_on_topology_change<Visitor>::value)
-    visitor.on_topology_change(report);
+  auto& v = unwrap_visitor(visitor);
+  if constexpr(Has_on_topology_change<std::remove_reference_t<decltype(v)> >::value)
+    v.on_topology_change(report);
   else
-    (void)report, (void)visitor;
+    (void)report, (void)v;
 }
 
 } // namespace internal

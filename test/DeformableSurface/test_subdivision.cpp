@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <functional>
 #include <vector>
 
 namespace DS = CGAL::Deformable_surface;
@@ -260,6 +261,27 @@ TEST_CASE("Catmull-Clark with creases keeps tagged edges sharp", "[subdivision]"
   auto belt_sharp = belt.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
   DS::crease_catmull_clark_subdivision(belt, CGAL::parameters::edge_is_constrained_map(belt_sharp));
   CHECK(CGAL::is_valid_polygon_mesh(belt));
+}
+
+TEST_CASE("a visitor follows the levels and can stop them", "[subdivision]")
+{
+  using Mesh = CGAL::Surface_mesh<Epick::Point_3>;
+  struct Stop_after_two
+  {
+    std::vector<std::size_t> faces;
+    bool finished = false;
+    bool operator()(const DS::Step_report& r)
+    {
+      faces.push_back(r.active);
+      return r.iteration < 2;
+    }
+    void on_finish(const DS::Step_report&) { finished = true; }
+  } visitor;
+  Mesh m = cube<Epick>(true);
+  DS::piecewise_smooth_loop_subdivision(m, CGAL::parameters::number_of_iterations(5).visitor(std::ref(visitor)));
+  CHECK(visitor.faces == std::vector<std::size_t>{48, 192});
+  CHECK(visitor.finished);
+  CHECK(m.number_of_faces() == 192);
 }
 
 TEST_CASE("bad input to the subdivisions", "[subdivision]")

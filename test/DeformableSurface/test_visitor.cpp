@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <functional>
 #include <sstream>
 #include <string>
 
@@ -41,6 +42,12 @@ TEST_CASE("visitors stop runs and get the optional hooks", "[visitor]")
   CHECK(c.steps == 3);
   CHECK(c.finished == 1);
   CHECK(c.topology == 1);
+  // through std::ref, the caller's visitor is the one called, hooks included
+  Counting caller;
+  auto ref = std::ref(caller);
+  CHECK(run(ref, 100) == 3);
+  CHECK(caller.finished == 1);
+  CHECK(caller.topology == 1);
   DS::Default_visitor d; // no hooks: compiles and never stops
   CHECK(run(d, 50) == 50);
   CHECK(DS::internal::Has_on_finish<Counting>::value);
