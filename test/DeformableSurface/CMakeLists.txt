@@ -36,3 +36,8 @@ add_test(NAME test_install
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
     -P ${PROJECT_SOURCE_DIR}/test/consumer/run_consumer_test.cmake)
+
+# The figure renderer (Debian's matplotlib, /usr/bin/python3): a mesh with a border, and a point set.
+add_test(NAME test_render_py
+  COMMAND sh -c "/usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/render.py' '${DS_DATA_DIR}/meshes/cube-ouvert.off' render_mesh.png --wireframe && test -s render_mesh.png && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/render.py' '${DS_DATA_DIR}/points_3/kitten.xyz' render_points.png && test -s render_points.png && ! /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/render.py' /nonexistent.off bad.png 2>/dev/null"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
