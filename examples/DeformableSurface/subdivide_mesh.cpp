@@ -7,6 +7,7 @@
 // none; the border is always sharp), and stay sharp through the levels. Default: CGAL's fandisk.
 #include "example_support.h"
 
+#include <DeformableSurface/mesh_topology.h>
 #include <DeformableSurface/subdivision.h>
 #include <DeformableSurface/visitor.h>
 
@@ -71,8 +72,12 @@ int main(int argc, char** argv)
     ds_example::summary("levels", levels);
     ds_example::summary("input_sharp_edges", sharp_edges);
     ds_example::summary("sharp_edges", sharp_after);
-    ds_example::summary("vertices", mesh.number_of_vertices());
-    ds_example::summary("faces", mesh.number_of_faces());
+    const DS::Mesh_topology topology = DS::mesh_topology(mesh);
+    ds_example::summary("vertices", topology.vertices);
+    ds_example::summary("faces", topology.faces);
+    ds_example::summary("components", topology.components);
+    ds_example::summary("boundary_loops", topology.boundary_loops);
+    ds_example::summary("genus", topology.genus);
     ds_example::summary("seconds", seconds);
     return EXIT_SUCCESS;
   } catch(const std::exception& e) {
