@@ -244,18 +244,8 @@ Refinement_report refine_faces(TriangleMesh& tm, const FaceRange& face_range,
   auto is_new = get(CGAL::dynamic_vertex_property_t<bool>(), tm);
   for(vertex_descriptor v : vertices(tm))
     put(is_new, v, false);
-  for(std::size_t i = 0; i < to_split.size(); ++i) {
-    const halfedge_descriptor h = halfedge(to_split[i], tm);
-    const vertex_descriptor a = source(h, tm), b = target(h, tm);
-    const bool is_sharp = internal::tag_of(sharp, to_split[i]);
-    const halfedge_descriptor hv = SI::insert_vertex_return_edge(tm, h);
-    const vertex_descriptor v = target(hv, tm);
-    put(vpm, v, positions[i]);
-    put(is_new, v, true);
-    internal::set_tag(sharp, edge(hv, tm), is_sharp);
-    internal::set_tag(sharp, edge(next(hv, tm), tm), is_sharp);
-    observer(v, a, b);
-  }
+  for(std::size_t i = 0; i < to_split.size(); ++i)
+    put(is_new, target(internal::split_edge_at(tm, vpm, to_split[i], positions[i], sharp, observer), tm), true);
   report.new_vertices = to_split.size();
   for(face_descriptor f : reds) {
     halfedge_descriptor e1 = halfedge(f, tm);

@@ -195,17 +195,9 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
       const halfedge_descriptor h = halfedge(e, tm);
       if(len(h) != item.first)
         continue; // stale
-      const vertex_descriptor a = source(h, tm), b = target(h, tm);
-      const bool was_locked = internal::tag_of(locked, e);
-      const Point mid((get(vpm, a)[0] + get(vpm, b)[0]) / 2, (get(vpm, a)[1] + get(vpm, b)[1]) / 2,
-                      (get(vpm, a)[2] + get(vpm, b)[2]) / 2);
-      const halfedge_descriptor hv = SI::insert_vertex_return_edge(tm, h); // (a -> v)
-      const vertex_descriptor v = target(hv, tm);
-      put(vpm, v, mid);
+      const Point mid = internal::midpoint_of(get(vpm, source(h, tm)), get(vpm, target(h, tm)));
+      const halfedge_descriptor hv = internal::split_edge_at(tm, vpm, e, mid, locked, observer);
       const edge_descriptor half1 = edge(hv, tm), half2 = edge(next(hv, tm), tm);
-      internal::set_tag(locked, half1, was_locked);
-      internal::set_tag(locked, half2, was_locked);
-      observer(v, a, b);
       ++report.splits;
       // triangulate the faces on both sides from the new vertex
       for(halfedge_descriptor g : {hv, opposite(next(hv, tm), tm)}) {
@@ -244,10 +236,7 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
       const bool ka = is_fixed(a) || bool(CGAL::is_border(a, tm)), kb = is_fixed(b) || bool(CGAL::is_border(b, tm));
       if((ka && kb) || is_fixed(a))
         continue;
-      const Point target_point = ka ? get(vpm, a) : kb ? get(vpm, b)
-                                                       : Point((get(vpm, a)[0] + get(vpm, b)[0]) / 2,
-                                                               (get(vpm, a)[1] + get(vpm, b)[1]) / 2,
-                                                               (get(vpm, a)[2] + get(vpm, b)[2]) / 2);
+      const Point target_point = ka ? get(vpm, a) : kb ? get(vpm, b) : internal::midpoint_of(get(vpm, a), get(vpm, b));
       // the faces around a and b that survive: no fold, no long edge
       bool ok = true;
       for(vertex_descriptor moving : {a, b}) {

@@ -140,12 +140,6 @@ private:
   typename boost::property_map<Mesh, CGAL::dynamic_vertex_property_t<Info> >::const_type info_;
 };
 
-template <class Point>
-Point midpoint_of(const Point& a, const Point& b)
-{
-  return Point((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2);
-}
-
 // The sharp vertex rules shared by the masks: a corner stays, a crease vertex takes (1/8, 3/4, 1/8)
 // along its two sharp edges. Returns false for smooth and dart vertices (the scheme's own rule).
 template <class Classifier, class VPM, class Vertex, class Point>

@@ -46,6 +46,12 @@ void set_tag(Tags& tags, const Key& k, bool value)
     (void)tags, (void)k, (void)value;
 }
 
+template <class Point>
+Point midpoint_of(const Point& a, const Point& b)
+{
+  return Point((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2);
+}
+
 /// Told of every edge split: `new_vertex` was inserted on the edge `(a, b)`.
 struct No_split_observer
 {
@@ -85,24 +91,34 @@ void compute_stencils(Mesh& m, Mask& mask,
       mask.vertex_node(static_cast<vertex_descriptor>(verts[i]), vertex_points[i]);
 }
 
-// Splits every edge of `edges_` at a new vertex placed at `edge_points[i]`; both halves keep the
-// edge's tag. Returns the new vertices.
+// Splits the edge `e` at a new vertex placed at `p`; both halves keep the edge's tag, the observer
+// is told. Returns the halfedge that points to the new vertex: it lies in the face of
+// `opposite(halfedge(e))`, and its `next` is the other half of the edge.
+template <class Mesh, class VPM, class Point, class EdgeTags, class SplitObserver>
+typename boost::graph_traits<Mesh>::halfedge_descriptor
+split_edge_at(Mesh& m, VPM vpm, typename boost::graph_traits<Mesh>::edge_descriptor e, const Point& p,
+              EdgeTags& tags, SplitObserver& observer)
+{
+  namespace SI = CGAL::Subdivision_method_3::internal;
+  const auto h = halfedge(e, m);
+  const auto a = source(h, m), b = target(h, m);
+  const bool sharp = tag_of(tags, e);
+  const auto hv = SI::insert_vertex_return_edge(m, h);
+  const auto v = target(hv, m);
+  put(vpm, v, p);
+  set_tag(tags, edge(hv, m), sharp);
+  set_tag(tags, edge(next(hv, m), m), sharp);
+  observer(v, a, b);
+  return hv;
+}
+
+// Splits every edge of `edges_` at `edge_points[i]`.
 template <class Mesh, class VPM, class Point, class EdgeTags, class SplitObserver>
 void split_all_edges(Mesh& m, VPM vpm, const std::vector<typename boost::graph_traits<Mesh>::edge_descriptor>& edges_,
                      const std::vector<Point>& edge_points, EdgeTags& tags, SplitObserver& observer)
 {
-  namespace SI = CGAL::Subdivision_method_3::internal;
-  for(std::size_t i = 0; i < edges_.size(); ++i) {
-    const auto h = halfedge(edges_[i], m);
-    const auto a = source(h, m), b = target(h, m);
-    const bool sharp = tag_of(tags, edges_[i]);
-    const auto hv = SI::insert_vertex_return_edge(m, h); // points to the new vertex
-    const auto vh = target(hv, m);
-    put(vpm, vh, edge_points[i]);
-    set_tag(tags, edge(hv, m), sharp);
-    set_tag(tags, edge(next(hv, m), m), sharp);
-    observer(vh, a, b);
-  }
+  for(std::size_t i = 0; i < edges_.size(); ++i)
+    split_edge_at(m, vpm, edges_[i], edge_points[i], tags, observer);
 }
 
 /// One step of primal triangle quadrisection with `mask`, as CGAL's `PTQ`, carrying the tags.
