@@ -1,0 +1,28 @@
+/*!
+\ingroup PkgDeformableSurfaceConcepts
+\cgalConcept
+
+The scalar normal speed `F` of a front: every model moves its front by `F` along the outward
+normal (`F > 0` grows it). The same object drives an explicit surface (mean curvature `H`), a
+boundary front in a tangent plane (tangential curvature `k`) and a level set (normal and curvature
+from `phi`), through a `CGAL::Deformable_surface::Front_point`.
+
+Any callable with this signature is a model, a lambda too:
+\code
+auto speed = [](const DS::Front_point<K>& q) { return 1.0 + 0.2 * q.curvature; };
+\endcode
+
+\cgalHasModel `CGAL::Deformable_surface::Constant_speed`
+\cgalHasModel `CGAL::Deformable_surface::Curvature_speed`
+\cgalHasModel `CGAL::Deformable_surface::Stopped_curvature_speed`
+\cgalHasModel `CGAL::Deformable_surface::Weighted_minimal_surface_speed`
+\cgalHasModel `CGAL::Deformable_surface::Region_speed`
+\cgalHasModel `CGAL::Deformable_surface::Sum_speed`
+\cgalHasModel `CGAL::Deformable_surface::Product_speed`
+*/
+class SpeedFunction
+{
+public:
+  /// The speed at the front point `q` (finite).
+  double operator()(const CGAL::Deformable_surface::Front_point<Kernel>& q) const;
+};

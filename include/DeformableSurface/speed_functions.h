@@ -1,0 +1,253 @@
+// Copyright (c) 2026 DeformableSurface contributors.
+#ifndef CGAL_DEFORMABLE_SURFACE_SPEED_FUNCTIONS_H
+#define CGAL_DEFORMABLE_SURFACE_SPEED_FUNCTIONS_H
+
+/// \file speed_functions.h
+/// The normal speed `F` of a front (`Front_point`, the `SpeedFunction` models): one speed object
+/// drives an explicit surface, a boundary front and a level set alike.
+
+#include <DeformableSurface/internal/checks.h>
+
+#include <CGAL/Origin.h>
+#include <CGAL/number_utils.h>
+
+#include <cmath>
+#include <utility>
+
+namespace CGAL {
+namespace Deformable_surface {
+
+/*!
+  \ingroup PkgDeformableSurfaceSpeeds
+
+  The state of a point of a front that a `SpeedFunction` reads. For a surface (explicit or level
+  set) `normal` is the outward unit normal and `curvature` the mean curvature `H` (`-1/r` on a sphere
+  of radius `r`); for a boundary front growing in a tangent plane, `normal` is the tangential normal
+  and `curvature` the tangential curvature `k` (negative where the contour is locally convex).
+*/
+template <class GeomTraits>
+struct Front_point
+{
+  typename GeomTraits::Point_3 position;  ///< where the front is
+  typename GeomTraits::Vector_3 normal;   ///< the unit normal along which `F` moves it
+  double curvature = 0;                   ///< `H` for a surface, `k` for a boundary front
+  double time = 0;                        ///< the evolution time
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceSpeeds
+  \cgalModels `SpeedFunction`
+  The constant speed `F = v` (a balloon force: `v > 0` inflates).
+*/
+class Constant_speed
+{
+public:
+  /// The speed `v`. \throws std::invalid_argument if `v` is not finite.
+  explicit Constant_speed(double v) : v_(v)
+  {
+    if(!std::isfinite(v))
+      internal::throw_invalid_argument("Constant_speed", "parameter 'v' must be finite");
+  }
+  /// `v`.
+  template <class FrontPoint>
+  double operator()(const FrontPoint&) const { return v_; }
+
+private:
+  double v_;
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceSpeeds
+  \cgalModels `SpeedFunction`
+  The curvature speed `F = c H` (`c > 0`: the mean-curvature flow, which shrinks a sphere).
+*/
+class Curvature_speed
+{
+public:
+  /// The weight `c`. \throws std::invalid_argument if `c` is not finite.
+  explicit Curvature_speed(double c = 1) : c_(c)
+  {
+    if(!std::isfinite(c))
+      internal::throw_invalid_argument("Curvature_speed", "parameter 'c' must be finite");
+  }
+  /// `c H`.
+  template <class FrontPoint>
+  double operator()(const FrontPoint& q) const { return c_ * q.curvature; }
+
+private:
+  double c_;
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceSpeeds
+  \cgalModels `SpeedFunction`
+
+  The speed of the 2.5D active contour and of Malladi-Sethian-Vemuri, `F = (v + k) g(p)`, with `g` a
+  stopping field (a model of `ScalarField_3`, for example `Image_field_3::edge_stopping()`, or
+  `Unit_field` for `g = 1`).
+*/
+template <class StoppingField>
+class Stopped_curvature_speed
+{
+public:
+  /// `F = (v + k) g`. \throws std::invalid_argument if `v` is not finite.
+  Stopped_curvature_speed(double v, StoppingField g) : v_(v), g_(std::move(g))
+  {
+    if(!std::isfinite(v))
+      internal::throw_invalid_argument("Stopped_curvature_speed", "parameter 'v' must be finite");
+  }
+  /// `(v + k) g(p)`.
+  template <class FrontPoint>
+  double operator()(const FrontPoint& q) const
+  {
+    return (v_ + q.curvature) * CGAL::to_double(g_.value(q.position));
+  }
+  /// The stopping field.
+  const StoppingField& stopping_field() const { return g_; }
+
+private:
+  double v_;
+  StoppingField g_;
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceSpeeds
+  \cgalModels `SpeedFunction`
+
+  The weighted minimal surface flow (the geodesic active contour of Caselles, Kimmel and Sapiro),
+  `ds/dt = g (v + H) n - (grad g . n) n`, as the scalar speed `F = g (v + H) - grad g . n` with the
+  design's signs: `v > 0` inflates, the curvature term smooths, and the advection term pulls the
+  front into the valleys of `g` (the edges of an image).
+*/
+template <class StoppingField>
+class Weighted_minimal_surface_speed
+{
+public:
+  /// `F = g (v + H) - grad g . n`. \throws std::invalid_argument if `v` is not finite.
+  Weighted_minimal_surface_speed(double v, StoppingField g) : v_(v), g_(std::move(g))
+  {
+    if(!std::isfinite(v))
+      internal::throw_invalid_argument("Weighted_minimal_surface_speed", "parameter 'v' must be finite");
+  }
+  /// `g (v + H) - grad g . n` at `q`.
+  template <class FrontPoint>
+  double operator()(const FrontPoint& q) const
+  {
+    const double g = CGAL::to_double(g_.value(q.position));
+    return g * (v_ + q.curvature) - CGAL::to_double(g_.gradient(q.position) * q.normal);
+  }
+  /// The stopping field.
+  const StoppingField& stopping_field() const { return g_; }
+
+private:
+  double v_;
+  StoppingField g_;
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceSpeeds
+  \cgalModels `SpeedFunction`
+
+  The region speed: `F = v` where the field's value lies in `[low, high]` (the front grows into the
+  region), `-v` elsewhere (it retreats from outside).
+*/
+template <class ScalarField>
+class Region_speed
+{
+public:
+  /// The speed of magnitude `v` for the intensity range `[low, high]` of `field`.
+  /// \throws std::invalid_argument if `low > high` or a parameter is not finite.
+  Region_speed(ScalarField field, double low, double high, double v = 1)
+    : field_(std::move(field)), low_(low), high_(high), v_(v)
+  {
+    if(!(std::isfinite(low) && std::isfinite(high) && std::isfinite(v)) || low > high)
+      internal::throw_invalid_argument("Region_speed", "parameters 'low' <= 'high' and 'v' must be finite");
+  }
+  /// `v` inside the range, `-v` outside.
+  template <class FrontPoint>
+  double operator()(const FrontPoint& q) const
+  {
+    const double x = CGAL::to_double(field_.value(q.position));
+    return (x >= low_ && x <= high_) ? v_ : -v_;
+  }
+
+private:
+  ScalarField field_;
+  double low_, high_, v_;
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceSpeeds
+  \cgalModels `SpeedFunction`
+  The weighted sum `F = a F1 + b F2` of two speeds.
+*/
+template <class Speed1, class Speed2>
+class Sum_speed
+{
+public:
+  /// `a F1 + b F2`.
+  Sum_speed(Speed1 f1, Speed2 f2, double a = 1, double b = 1) : f1_(std::move(f1)), f2_(std::move(f2)), a_(a), b_(b) {}
+  /// `a F1(q) + b F2(q)`.
+  template <class FrontPoint>
+  double operator()(const FrontPoint& q) const { return a_ * f1_(q) + b_ * f2_(q); }
+
+private:
+  Speed1 f1_;
+  Speed2 f2_;
+  double a_, b_;
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceSpeeds
+  \cgalModels `SpeedFunction`
+  The product `F = F1 F2` of two speeds (for example a speed gated by a stopping field).
+*/
+template <class Speed1, class Speed2>
+class Product_speed
+{
+public:
+  /// `F1 F2`.
+  Product_speed(Speed1 f1, Speed2 f2) : f1_(std::move(f1)), f2_(std::move(f2)) {}
+  /// `F1(q) F2(q)`.
+  template <class FrontPoint>
+  double operator()(const FrontPoint& q) const { return f1_(q) * f2_(q); }
+
+private:
+  Speed1 f1_;
+  Speed2 f2_;
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceSpeeds
+  \cgalModels `ScalarField_3`
+  The field `g = 1` everywhere (no stopping), with a zero gradient.
+*/
+template <class GeomTraits>
+struct Unit_field
+{
+  /// 1.
+  double value(const typename GeomTraits::Point_3&) const { return 1; }
+  /// The null vector.
+  typename GeomTraits::Vector_3 gradient(const typename GeomTraits::Point_3&) const { return CGAL::NULL_VECTOR; }
+};
+
+/// \ingroup PkgDeformableSurfaceSpeeds
+/// `Sum_speed(f1, f2, a, b)`.
+template <class Speed1, class Speed2>
+Sum_speed<Speed1, Speed2> make_sum_speed(Speed1 f1, Speed2 f2, double a = 1, double b = 1)
+{
+  return Sum_speed<Speed1, Speed2>(std::move(f1), std::move(f2), a, b);
+}
+
+/// \ingroup PkgDeformableSurfaceSpeeds
+/// `Product_speed(f1, f2)`.
+template <class Speed1, class Speed2>
+Product_speed<Speed1, Speed2> make_product_speed(Speed1 f1, Speed2 f2)
+{
+  return Product_speed<Speed1, Speed2>(std::move(f1), std::move(f2));
+}
+
+} // namespace Deformable_surface
+} // namespace CGAL
+
+#endif
