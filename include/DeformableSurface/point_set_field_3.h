@@ -22,10 +22,14 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
+#include <CGAL/Kernel/global_functions_3.h>
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
@@ -335,6 +339,55 @@ public:
     const auto first = std::begin(queries);
     internal::parallel_for<ConcurrencyTag>(n, [&](std::size_t i) { out[i] = tangent_plane(*(first + i)); });
     return out;
+  }
+  /// @}
+
+  /// \name Seeds
+  /// @{
+
+  /*!
+    A seed triangle around data point `first`, as the 2.5D active contour places it (section 2.1):
+    `first`, its nearest unvisited data point `second`, and the unvisited data point nearest to their
+    midpoint that is not collinear with them (the triangle's smallest angle above 1 degree), all
+    three distinct. Returns `false` when no such triangle exists among the `max_candidates`
+    nearest points (then `out` is unchanged).
+  */
+  bool seed_triangle(size_type first, std::array<size_type, 3>& out, std::size_t max_candidates = 64) const
+  {
+    const std::size_t m = (std::min)(max_candidates, size());
+    std::vector<size_type> near;
+    nearest_neighbors(point(first), m, std::back_inserter(near));
+    size_type second = first;
+    bool found = false;
+    for(size_type i : near)
+      if(i != first && !is_visited(i) && point(i) != point(first)) {
+        second = i;
+        found = true;
+        break;
+      }
+    if(!found)
+      return false;
+    const Point_3 mid = CGAL::midpoint(point(first), point(second));
+    near.clear();
+    nearest_neighbors(mid, m, std::back_inserter(near));
+    const double min_sin = std::sin(CGAL_PI / 180);
+    for(size_type i : near) {
+      if(i == first || i == second || is_visited(i))
+        continue;
+      const Vector_3 a = point(second) - point(first), b = point(i) - point(first), c = point(i) - point(second);
+      const double la = std::sqrt(CGAL::to_double(a.squared_length())), lb = std::sqrt(CGAL::to_double(b.squared_length())),
+                   lc = std::sqrt(CGAL::to_double(c.squared_length()));
+      if(la == 0 || lb == 0 || lc == 0)
+        continue;
+      const double twice_area = std::sqrt(CGAL::to_double(CGAL::cross_product(a, b).squared_length()));
+      // sin of the smallest angle: opposite the shortest side
+      const double lmax = (std::max)({la, lb, lc});
+      if(twice_area / (la * lb * lc / lmax) < min_sin)
+        continue;
+      out = {first, second, i};
+      return true;
+    }
+    return false;
   }
   /// @}
 

@@ -256,6 +256,37 @@ TEST_CASE("kitten: PCA normals agree with the file's normals", "[point_set_field
   CHECK(mean > 0.95);
 }
 
+TEST_CASE("a seed triangle of near, unvisited, non-collinear points", "[point_set_field_3]")
+{
+  using P = Epick::Point_3;
+  const auto points = ds_test::fibonacci_sphere<Epick>(5000, 1.0);
+  DS::Point_set_field_3<Epick> field(points);
+  const double spacing = CGAL::to_double(field.average_spacing());
+  std::array<std::size_t, 3> t{};
+  REQUIRE(field.seed_triangle(17, t));
+  CHECK(t[0] == 17);
+  std::vector<std::size_t> nn;
+  field.nearest_neighbors(points[17], 2, std::back_inserter(nn));
+  CHECK(t[1] == nn[1]); // the nearest other point
+  CHECK(!CGAL::collinear(points[t[0]], points[t[1]], points[t[2]]));
+  for(int i = 0; i < 3; ++i)
+    CHECK(std::sqrt(CGAL::squared_distance(points[t[i]], points[t[(i + 1) % 3]])) < 4 * spacing);
+  // visited points are not used
+  field.set_visited(t[1]);
+  std::array<std::size_t, 3> u{};
+  REQUIRE(field.seed_triangle(17, u));
+  CHECK(u[1] != t[1]);
+  CHECK(u[2] != t[1]);
+  // points on a line give no seed
+  std::vector<P> line;
+  for(int i = 0; i < 50; ++i)
+    line.emplace_back(i, 2 * i, 3 * i);
+  DS::Point_set_field_3<Epick> collinear(line);
+  std::array<std::size_t, 3> w{{9, 9, 9}};
+  CHECK(!collinear.seed_triangle(10, w));
+  CHECK(w[0] == 9);
+}
+
 TEST_CASE("bad input is rejected with a clear error", "[point_set_field_3]")
 {
   using P = Epick::Point_3;
