@@ -78,6 +78,27 @@ private:
   double c_;
 };
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// A speed with a constant `v` and a stopping field `g`.
+template <class StoppingField>
+class Stopped_speed_base
+{
+public:
+  Stopped_speed_base(double v, StoppingField g, const char* where) : v_(v), g_(std::move(g))
+  {
+    if(!std::isfinite(v))
+      throw_invalid_argument(where, "parameter 'v' must be finite");
+  }
+  const StoppingField& stopping_field() const { return g_; }
+
+protected:
+  double v_;
+  StoppingField g_;
+};
+} // namespace internal
+/// \endcond
+
 /*!
   \ingroup PkgDeformableSurfaceSpeeds
   \cgalModels `SpeedFunction`
@@ -87,27 +108,19 @@ private:
   `Unit_field` for `g = 1`).
 */
 template <class StoppingField>
-class Stopped_curvature_speed
+class Stopped_curvature_speed : public internal::Stopped_speed_base<StoppingField>
 {
 public:
   /// `F = (v + k) g`. \throws std::invalid_argument if `v` is not finite.
-  Stopped_curvature_speed(double v, StoppingField g) : v_(v), g_(std::move(g))
-  {
-    if(!std::isfinite(v))
-      internal::throw_invalid_argument("Stopped_curvature_speed", "parameter 'v' must be finite");
-  }
+  Stopped_curvature_speed(double v, StoppingField g)
+    : internal::Stopped_speed_base<StoppingField>(v, std::move(g), "Stopped_curvature_speed")
+  {}
   /// `(v + k) g(p)`.
   template <class FrontPoint>
   double operator()(const FrontPoint& q) const
   {
-    return (v_ + q.curvature) * CGAL::to_double(g_.value(q.position));
+    return (this->v_ + q.curvature) * CGAL::to_double(this->g_.value(q.position));
   }
-  /// The stopping field.
-  const StoppingField& stopping_field() const { return g_; }
-
-private:
-  double v_;
-  StoppingField g_;
 };
 
 /*!
@@ -120,28 +133,20 @@ private:
   front into the valleys of `g` (the edges of an image).
 */
 template <class StoppingField>
-class Weighted_minimal_surface_speed
+class Weighted_minimal_surface_speed : public internal::Stopped_speed_base<StoppingField>
 {
 public:
   /// `F = g (v + H) - grad g . n`. \throws std::invalid_argument if `v` is not finite.
-  Weighted_minimal_surface_speed(double v, StoppingField g) : v_(v), g_(std::move(g))
-  {
-    if(!std::isfinite(v))
-      internal::throw_invalid_argument("Weighted_minimal_surface_speed", "parameter 'v' must be finite");
-  }
+  Weighted_minimal_surface_speed(double v, StoppingField g)
+    : internal::Stopped_speed_base<StoppingField>(v, std::move(g), "Weighted_minimal_surface_speed")
+  {}
   /// `g (v + H) - grad g . n` at `q`.
   template <class FrontPoint>
   double operator()(const FrontPoint& q) const
   {
-    const double g = CGAL::to_double(g_.value(q.position));
-    return g * (v_ + q.curvature) - CGAL::to_double(g_.gradient(q.position) * q.normal);
+    const double g = CGAL::to_double(this->g_.value(q.position));
+    return g * (this->v_ + q.curvature) - CGAL::to_double(this->g_.gradient(q.position) * q.normal);
   }
-  /// The stopping field.
-  const StoppingField& stopping_field() const { return g_; }
-
-private:
-  double v_;
-  StoppingField g_;
 };
 
 /*!

@@ -121,25 +121,35 @@ void split_all_edges(Mesh& m, VPM vpm, const std::vector<typename boost::graph_t
     split_edge_at(m, vpm, edges_[i], edge_points[i], tags, observer);
 }
 
+// The elements of the mesh before a refinement step, in CGAL's iteration order.
+template <class Mesh>
+struct Step_elements
+{
+  using GT = boost::graph_traits<Mesh>;
+  explicit Step_elements(const Mesh& m)
+    : vertices_(vertices(m).first, vertices(m).second), faces_(faces(m).first, faces(m).second),
+      edges_(edges(m).first, edges(m).second)
+  {}
+  std::vector<typename GT::vertex_descriptor> vertices_;
+  std::vector<typename GT::face_descriptor> faces_;
+  std::vector<typename GT::edge_descriptor> edges_;
+};
+
 /// One step of primal triangle quadrisection with `mask`, as CGAL's `PTQ`, carrying the tags.
 template <class Mesh, class VPM, class Mask, class EdgeTags, class SplitObserver>
 void ptq_1step(Mesh& m, VPM vpm, Mask& mask, EdgeTags& tags, SplitObserver& observer)
 {
   namespace SI = CGAL::Subdivision_method_3::internal;
-  using vertex_descriptor = typename boost::graph_traits<Mesh>::vertex_descriptor;
-  using edge_descriptor = typename boost::graph_traits<Mesh>::edge_descriptor;
-  using face_descriptor = typename boost::graph_traits<Mesh>::face_descriptor;
   using Point = typename boost::property_traits<VPM>::value_type;
-
-  const std::vector<vertex_descriptor> verts(vertices(m).first, vertices(m).second);
-  const std::vector<face_descriptor> fs(faces(m).first, faces(m).second);
-  const std::vector<edge_descriptor> es(edges(m).first, edges(m).second);
+  const Step_elements<Mesh> before(m);
+  const auto &verts = before.vertices_, &es = before.edges_;
+  const auto& fs = before.faces_;
   SI::call_reserve(m, verts.size() + es.size(), 2 * 2 * es.size(), 4 * es.size() / 2);
 
   std::vector<Point> vertex_points, edge_points;
   compute_stencils(m, mask, verts, es, vertex_points, edge_points);
   split_all_edges(m, vpm, es, edge_points, tags, observer);
-  for(face_descriptor f : fs) {
+  for(const auto f : fs) {
     auto h = halfedge(f, m);
     // the face is a hexagon: corner, new vertex, corner, ... starting at halfedge(f)
     const auto e1 = next(h, m);
@@ -161,14 +171,10 @@ template <class Mesh, class VPM, class Mask, class EdgeTags, class SplitObserver
 void pqq_1step(Mesh& m, VPM vpm, Mask& mask, EdgeTags& tags, SplitObserver& observer)
 {
   namespace SI = CGAL::Subdivision_method_3::internal;
-  using vertex_descriptor = typename boost::graph_traits<Mesh>::vertex_descriptor;
-  using edge_descriptor = typename boost::graph_traits<Mesh>::edge_descriptor;
-  using face_descriptor = typename boost::graph_traits<Mesh>::face_descriptor;
   using Point = typename boost::property_traits<VPM>::value_type;
-
-  const std::vector<vertex_descriptor> verts(vertices(m).first, vertices(m).second);
-  const std::vector<face_descriptor> fs(faces(m).first, faces(m).second);
-  const std::vector<edge_descriptor> es(edges(m).first, edges(m).second);
+  const Step_elements<Mesh> before(m);
+  const auto &verts = before.vertices_, &es = before.edges_;
+  const auto& fs = before.faces_;
   SI::call_reserve(m, verts.size() + es.size() + fs.size(), 4 * 2 * es.size(), 4 * es.size() / 2);
 
   std::vector<Point> face_points(fs.size());
