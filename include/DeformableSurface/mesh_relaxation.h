@@ -72,7 +72,8 @@ double length_of(const Vector& v)
      of the move is removed, so the shape is kept).
 
   Constrained vertices never move and are never removed; constrained edges are never collapsed or
-  flipped (they may be split: both halves stay constrained). Faces outside the region are not
+  flipped (they may be split: both halves stay constrained), and the smoothing leaves their
+  vertices where they are. Faces outside the region are not
   changed, except the ones across a split edge of the region's border, which are split in two.
 
   \tparam TriangleMesh a model of `MutableFaceGraph` with triangle faces.

@@ -458,7 +458,8 @@ public:
       const auto bb = t.bbox();
       const Point_3 lo(bb.xmin() - d, bb.ymin() - d, bb.zmin() - d);
       const Point_3 hi(bb.xmax() + d, bb.ymax() + d, bb.zmax() + d);
-      std::vector<std::size_t> slots;
+      thread_local std::vector<std::size_t> slots; // one buffer per thread, not one allocation per face
+      slots.clear();
       slots_in_box(lo, hi, slots);
       std::size_t local = 0;
       for(std::size_t j : slots) {

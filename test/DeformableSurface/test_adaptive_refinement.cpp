@@ -224,12 +224,13 @@ TEMPLATE_TEST_CASE("refining a coarse sphere against its distance brings it clos
   const auto project = [](const Q& p) { return CGAL::ORIGIN + (p - CGAL::ORIGIN) / std::sqrt(CGAL::to_double((p - CGAL::ORIGIN).squared_length())); };
   double previous = mean_sphere_error(m);
   for(int level = 0; level < 3; ++level) {
-    for(auto mode : {DS::Refinement_mode::ADAPTIVE}) {
-      const auto r = DS::refine_by_fitting_error(
-        m, distance,
-        DS::parameters::refinement_mode(mode, CGAL::parameters::number_of_iterations(1u).projection_functor(project)));
-      CHECK(r.levels == 1);
-    }
+    const auto r = DS::refine_by_fitting_error(
+      m, distance,
+      DS::parameters::refinement_mode(DS::Refinement_mode::ADAPTIVE,
+                                      CGAL::parameters::number_of_iterations(1u).projection_functor(project)));
+    CHECK(r.levels == 1);
+    REQUIRE(r.modes.size() == 1);
+    CHECK(r.modes[0] == DS::Refinement_mode::ADAPTIVE);
     REQUIRE(CGAL::is_valid_polygon_mesh(m));
     const double e = mean_sphere_error(m);
     CHECK(e < 0.6 * previous);
