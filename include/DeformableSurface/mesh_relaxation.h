@@ -197,21 +197,17 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
       if(len(h) != item.first)
         continue; // stale
       const Point mid = internal::midpoint_of(get(vpm, source(h, tm)), get(vpm, target(h, tm)));
-      const halfedge_descriptor hv = internal::split_edge_at(tm, vpm, e, mid, locked, observer);
+      // split, and triangulate the faces on both sides from the new vertex
+      const halfedge_descriptor hv = internal::split_triangle_edge_at(
+        tm, vpm, e, mid, locked, observer, [&](halfedge_descriptor n, face_descriptor old) {
+          const bool region = get(in_region, old);
+          put(in_region, face(n, tm), region);
+          put(in_region, face(opposite(n, tm), tm), region);
+          if(region)
+            push(edge(n, tm));
+        });
       const edge_descriptor half1 = edge(hv, tm), half2 = edge(next(hv, tm), tm);
       ++report.splits;
-      // triangulate the faces on both sides from the new vertex
-      for(halfedge_descriptor g : {hv, opposite(next(hv, tm), tm)}) {
-        if(is_border(g, tm))
-          continue;
-        const bool region = get(in_region, face(g, tm));
-        const halfedge_descriptor n = SI::insert_edge(tm, g, next(next(g, tm), tm));
-        internal::set_tag(locked, edge(n, tm), false);
-        put(in_region, face(n, tm), region);
-        put(in_region, face(opposite(n, tm), tm), region);
-        if(region)
-          push(edge(n, tm));
-      }
       push(half1);
       push(half2);
     }

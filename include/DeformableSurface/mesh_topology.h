@@ -55,8 +55,16 @@ Mesh_topology mesh_topology(const FaceGraph& g)
     if(halfedge(v, g) != GT::null_halfedge())
       ++t.vertices;
   }
-  t.edges = static_cast<std::size_t>(num_edges(g));
-  t.faces = static_cast<std::size_t>(num_faces(g));
+  // counted, not num_edges() / num_faces(): those include the removed elements of a
+  // `Surface_mesh` that has not been garbage-collected
+  for(auto e : edges(g)) {
+    (void)e;
+    ++t.edges;
+  }
+  for(auto f : faces(g)) {
+    (void)f;
+    ++t.faces;
+  }
   // components: a search through the edges
   std::vector<vertex_descriptor> stack;
   for(vertex_descriptor v : vertices(g)) {

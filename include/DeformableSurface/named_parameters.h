@@ -22,6 +22,14 @@ CGAL_DS_NAMED_PARAMETER_TAG(global_fraction_t, global_fraction)
 CGAL_DS_NAMED_PARAMETER_TAG(edge_split_visitor_t, edge_split_visitor)
 CGAL_DS_NAMED_PARAMETER_TAG(maximum_edge_length_t, maximum_edge_length)
 CGAL_DS_NAMED_PARAMETER_TAG(minimum_edge_length_t, minimum_edge_length)
+CGAL_DS_NAMED_PARAMETER_TAG(velocity_t, velocity)
+CGAL_DS_NAMED_PARAMETER_TAG(time_step_t, time_step)
+CGAL_DS_NAMED_PARAMETER_TAG(target_edge_length_t, target_edge_length)
+CGAL_DS_NAMED_PARAMETER_TAG(collision_distance_t, collision_distance)
+CGAL_DS_NAMED_PARAMETER_TAG(visited_distance_t, visited_distance)
+CGAL_DS_NAMED_PARAMETER_TAG(number_of_seeds_t, number_of_seeds)
+CGAL_DS_NAMED_PARAMETER_TAG(speed_function_t, speed_function)
+CGAL_DS_NAMED_PARAMETER_TAG(number_of_refinement_levels_t, number_of_refinement_levels)
 #undef CGAL_DS_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -50,6 +58,9 @@ CGAL_DS_NAMED_PARAMETER_TAG(minimum_edge_length_t, minimum_edge_length)
   | `global_fraction(f)` | in automatic mode, the fraction of faces above the threshold from which a level is global | `refine_by_fitting_error()` |
   | `maximum_edge_length(l)`, `minimum_edge_length(l)` | edges longer are split, shorter collapsed | `relax_mesh_region()` |
   | `edge_split_visitor(v)` | called as `v(new_vertex, a, b)` for every edge `(a, b)` split, to interpolate vertex properties | the refinements of `subdivision.h` and `adaptive_refinement.h`, `relax_mesh_region()` |
+  | `velocity(v)`, `time_step(dt)`, `speed_function(F)` | the speed of a growing front and its explicit time step | `Tangential_flow_reconstruction_3` |
+  | `target_edge_length(l)`, `collision_distance(d)`, `visited_distance(d)` | the resolution of a reconstruction, how close fronts meet, how close a point is flowed over | `Tangential_flow_reconstruction_3` |
+  | `number_of_seeds(n)`, `number_of_refinement_levels(n)` | seeds growing at once; levels of detail after the initial shape | `Tangential_flow_reconstruction_3` |
 */
 namespace parameters {
 
@@ -86,6 +97,14 @@ CGAL_DS_NAMED_PARAMETER(global_fraction_t, global_fraction)
 CGAL_DS_NAMED_PARAMETER(edge_split_visitor_t, edge_split_visitor)
 CGAL_DS_NAMED_PARAMETER(maximum_edge_length_t, maximum_edge_length)
 CGAL_DS_NAMED_PARAMETER(minimum_edge_length_t, minimum_edge_length)
+CGAL_DS_NAMED_PARAMETER(velocity_t, velocity)
+CGAL_DS_NAMED_PARAMETER(time_step_t, time_step)
+CGAL_DS_NAMED_PARAMETER(target_edge_length_t, target_edge_length)
+CGAL_DS_NAMED_PARAMETER(collision_distance_t, collision_distance)
+CGAL_DS_NAMED_PARAMETER(visited_distance_t, visited_distance)
+CGAL_DS_NAMED_PARAMETER(number_of_seeds_t, number_of_seeds)
+CGAL_DS_NAMED_PARAMETER(speed_function_t, speed_function)
+CGAL_DS_NAMED_PARAMETER(number_of_refinement_levels_t, number_of_refinement_levels)
 /// \endcond
 
 } // namespace parameters

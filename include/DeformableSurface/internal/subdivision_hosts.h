@@ -112,6 +112,27 @@ split_edge_at(Mesh& m, VPM vpm, typename boost::graph_traits<Mesh>::edge_descrip
   return hv;
 }
 
+// Splits the edge `e` of a triangle mesh at `p` (as `split_edge_at()`) and triangulates the faces on
+// both sides from the new vertex; `on_diagonal(n, f)` is told of each new diagonal halfedge `n`
+// inserted in the face `f` (which the diagonal cuts in two: `face(n)` and `face(opposite(n))`). Returns the halfedge that points to the new vertex.
+template <class Mesh, class VPM, class Point, class EdgeTags, class SplitObserver, class DiagonalObserver>
+typename boost::graph_traits<Mesh>::halfedge_descriptor
+split_triangle_edge_at(Mesh& m, VPM vpm, typename boost::graph_traits<Mesh>::edge_descriptor e, const Point& p,
+                       EdgeTags& tags, SplitObserver& observer, const DiagonalObserver& on_diagonal)
+{
+  namespace SI = CGAL::Subdivision_method_3::internal;
+  const auto hv = split_edge_at(m, vpm, e, p, tags, observer);
+  for(auto g : {hv, opposite(next(hv, m), m)}) {
+    if(is_border(g, m))
+      continue;
+    const auto f = face(g, m);
+    const auto n = SI::insert_edge(m, g, next(next(g, m), m));
+    set_tag(tags, edge(n, m), false);
+    on_diagonal(n, f);
+  }
+  return hv;
+}
+
 // Splits every edge of `edges_` at `edge_points[i]`.
 template <class Mesh, class VPM, class Point, class EdgeTags, class SplitObserver>
 void split_all_edges(Mesh& m, VPM vpm, const std::vector<typename boost::graph_traits<Mesh>::edge_descriptor>& edges_,

@@ -1,0 +1,1364 @@
+// Copyright (c) 2026 DeformableSurface contributors.
+#ifndef CGAL_DEFORMABLE_SURFACE_TANGENTIAL_FLOW_RECONSTRUCTION_H
+#define CGAL_DEFORMABLE_SURFACE_TANGENTIAL_FLOW_RECONSTRUCTION_H
+
+/// \file tangential_flow_reconstruction.h
+/// The tangential flow (2.5D active contour): a surface grown over unorganized points from seed
+/// triangles, its boundary fronts moving in the local tangent planes of the data.
+
+#include <DeformableSurface/adaptive_refinement.h>
+#include <DeformableSurface/boundary_operators.h>
+#include <DeformableSurface/internal/checks.h>
+#include <DeformableSurface/internal/parallel.h>
+#include <DeformableSurface/internal/spatial_hash.h>
+#include <DeformableSurface/mesh_relaxation.h>
+#include <DeformableSurface/mesh_topology.h>
+#include <DeformableSurface/named_parameters.h>
+#include <DeformableSurface/point_set_field_3.h>
+#include <DeformableSurface/speed_functions.h>
+#include <DeformableSurface/visitor.h>
+
+#include <CGAL/Default.h>
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/tags.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Deformable_surface {
+
+/*!
+  \ingroup PkgDeformableSurfaceRef
+  What a tangential-flow reconstruction did: returned by `reconstruct_by_tangential_flow()` and
+  `Tangential_flow_reconstruction_3::run()`, and kept up to date step by step.
+*/
+struct Tangential_flow_status
+{
+  std::size_t iterations = 0;             ///< deformation steps done
+  std::size_t seeds = 0;                  ///< seed triangles placed (automatic and given)
+  std::size_t components = 0;             ///< connected components of the mesh
+  std::size_t boundary_loops = 0;         ///< boundary loops of the mesh (0 when every surface is closed)
+  std::size_t vertices = 0;               ///< vertices of the mesh
+  std::size_t faces = 0;                  ///< faces of the mesh
+  std::size_t unvisited_points = 0;       ///< data points no front has flowed over
+  std::size_t active_vertices = 0;        ///< boundary vertices still moving
+  std::size_t collisions = 0;             ///< vertex-vertex and vertex-edge collisions between fronts
+  std::size_t vertex_face_collisions = 0; ///< active vertices stopped by a non-adjacent interior face
+  std::size_t stitches = 0;               ///< welds of two fronts while they move (on-the-fly stitching)
+  std::size_t post_stitches = 0;          ///< welds of two stopped fronts (post stitching)
+  std::size_t filled_holes = 0;           ///< small boundary loops closed by triangles
+  std::size_t removed_components = 0;     ///< seeds that did not grow, removed at the end
+  std::size_t refinement_levels = 0;      ///< levels of detail done after the initial shape
+  double time = 0;                        ///< the evolution time reached (sum of the time steps)
+  double seconds = 0;                     ///< wall-clock seconds of `run()`
+  bool converged = false;                 ///< every front stopped (no active vertex, no stitch left)
+  bool cancelled = false;                 ///< a visitor stopped the run
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceRef
+  The state of a boundary vertex of a tangential-flow front.
+*/
+enum class Front_state : unsigned char
+{
+  ACTIVE,        ///< moves along its tangential normal
+  COLLIDED,      ///< stopped by a collision with another front, waiting to be stitched
+  STALLED,       ///< stopped because its speed vanished or its tangent plane was lost
+  NON_MANIFOLD   ///< stopped by a vertex-face collision with a non-adjacent, transverse interior face
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+template <class TriangleMesh>
+struct Tangential_flow_kernel
+{
+  using Point = typename boost::property_traits<
+    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::value_type;
+  using type = typename CGAL::Kernel_traits<Point>::Kernel;
+};
+
+template <class TriangleMesh>
+using Default_tangential_speed = Stopped_curvature_speed<Unit_field<typename Tangential_flow_kernel<TriangleMesh>::type> >;
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgDeformableSurfaceRef
+
+  The tangential flow of Duan, Yang and Qin, "2.5D active contour for surface reconstruction"
+  \cgalCite{duan2003tangential}: a triangle mesh grown over an unorganized point set (no normals
+  needed) from seed triangles. Only the boundary of the mesh moves: each active boundary vertex
+  goes along its tangential normal by the explicit step `C(t + dt) = C(t) + F n dt`, with the speed
+  `F = (v + k) g` by default (`k` the tangential curvature, `v` a constant velocity, `g = 1`), and
+  is projected back onto the local tangent plane of its `k` nearest data points. After each step the
+  active region is relaxed (quadrisection of large faces, edge splits and collapses, valence flips,
+  tangential smoothing: `relax_mesh_region()`), collisions between fronts are detected by distance
+  (vertex-vertex, vertex-edge, vertex-face) and fronts that meet are stitched, on the fly while they
+  move and after they stop. When a model stops and some data points are still unvisited, a new seed
+  starts among them, so each object of the data becomes one connected component.
+
+  The class is for stateful use: `step()` runs one deformation step, `run()` runs to the end, and the
+  accessors give what a visitor needs to draw snapshots (the mesh, the state of each front vertex, the
+  status). The one-call form is `reconstruct_by_tangential_flow()`.
+
+  How a step works:
+  1. new seeds, when no front is active: a random unvisited data point (seeded generator), its
+     nearest unvisited point and the unvisited point nearest to their midpoint that is not collinear
+     (`Point_set_field_3::seed_triangle()`), `number_of_seeds` at a time;
+  2. growth of every active boundary vertex, with `F` clamped to `[0, 0.5 L / dt]` (`L` the target edge
+     length: a front never retracts over its own mesh, nor jumps past a collision), then projection;
+     a vertex whose tangent plane is lost (its position far from the centroid of its neighbours) stalls;
+  3. relaxation of the faces within two rings of the active vertices, and projection of their
+     vertices onto the data;
+  4. collisions: an active boundary vertex within `collision_distance` of a boundary vertex (or of the
+     midpoint of a boundary edge) that is not one of its neighbours along the front, on the same sheet
+     (the two are in each other's tangent plane and their normals agree), is welded to it by two bridge
+     triangles and an edge collapse; the notch that opens next to the weld is zipped (ears whose outer
+     angle is below 70 degrees are closed by a triangle, and the two vertices that come together are
+     merged) — the on-the-fly stitching; an active vertex near a non-adjacent interior face stops
+     (`Front_state::NON_MANIFOLD` when the face is transverse);
+  5. post stitching, when every front has stopped: the closest pair of boundary vertices of two
+     stopped fronts within `2.5 L` (facing each other) is welded, the vertices around the weld are
+     activated and the growth goes on; boundary loops of at most five vertices are closed.
+
+  Fronts of two seeds that meet with opposite orientations are reconciled by reversing the
+  orientation of one of the two components first.
+
+  \tparam TriangleMesh a model of `MutableFaceGraph` with triangle faces and an internal vertex
+  point property map (tested with `CGAL::Surface_mesh`).
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+  `CGAL::Parallel_if_available_tag`: how the projections onto the data run. Results do not depend on it.
+  \tparam SpeedFunction a model of `SpeedFunction`, or `CGAL::Default` for
+  `Stopped_curvature_speed<Unit_field<K>>` (`F = v + k`).
+*/
+template <class TriangleMesh, class ConcurrencyTag = CGAL::Parallel_if_available_tag, class SpeedFunction = CGAL::Default>
+class Tangential_flow_reconstruction_3
+{
+public:
+  /// \name Types
+  /// @{
+
+  using Triangle_mesh = TriangleMesh;   ///< the mesh type
+  using Concurrency_tag = ConcurrencyTag; ///< how the projections run
+  using Geom_traits = typename internal::Tangential_flow_kernel<TriangleMesh>::type; ///< the kernel
+  /// the speed function type
+  using Speed_function = typename CGAL::Default::Get<SpeedFunction, internal::Default_tangential_speed<TriangleMesh> >::type;
+  using FT = typename Geom_traits::FT;           ///< the number type
+  using Point_3 = typename Geom_traits::Point_3; ///< the point type
+  using Vector_3 = typename Geom_traits::Vector_3; ///< the vector type
+  using Field = Point_set_field_3<Geom_traits, ConcurrencyTag>; ///< the data field
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;     ///< a vertex
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor; ///< a halfedge
+  using edge_descriptor = typename boost::graph_traits<TriangleMesh>::edge_descriptor;         ///< an edge
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;         ///< a face
+  /// @}
+
+  /// \name Construction
+  /// @{
+
+  /*!
+    Prepares the reconstruction of `points` into `tm`, which must be empty. The points are copied
+    into a `Point_set_field_3`.
+
+    \tparam PointRange a model of `ConstRange` whose value type is the key type of the point map.
+
+    \cgalNamedParamsBegin
+      \cgalParamNBegin{point_map}
+        \cgalParamDescription{a property map associating points to the elements of `points`}
+        \cgalParamType{a model of `ReadablePropertyMap` with value type `Point_3`}
+        \cgalParamDefault{`CGAL::Identity_property_map<Point_3>`}
+      \cgalParamNEnd
+      \cgalParamNBegin{number_of_neighbors}
+        \cgalParamDescription{the number `k` of nearest points of a local tangent plane}
+        \cgalParamType{`std::size_t`}
+        \cgalParamDefault{10}
+      \cgalParamNEnd
+      \cgalParamNBegin{target_edge_length}
+        \cgalParamDescription{the edge length `L` of the mesh}
+        \cgalParamType{`double`}
+        \cgalParamDefault{2 times the average spacing `s` of the points (`CGAL::compute_average_spacing()` with 6 neighbours)}
+      \cgalParamNEnd
+      \cgalParamNBegin{maximum_edge_length}
+        \cgalParamDescription{edges of the active region longer than this are split}
+        \cgalParamType{`double`}
+        \cgalParamDefault{`4/3 L`}
+      \cgalParamNEnd
+      \cgalParamNBegin{minimum_edge_length}
+        \cgalParamDescription{edges of the active region shorter than this are collapsed}
+        \cgalParamType{`double`}
+        \cgalParamDefault{`0.6 L`}
+        \cgalParamExtra{below half of `maximum_edge_length`}
+      \cgalParamNEnd
+      \cgalParamNBegin{collision_distance}
+        \cgalParamDescription{two fronts closer than this collide}
+        \cgalParamType{`double`}
+        \cgalParamDefault{`0.75 L`}
+      \cgalParamNEnd
+      \cgalParamNBegin{visited_distance}
+        \cgalParamDescription{a data point within this distance of the mesh is visited}
+        \cgalParamType{`double`}
+        \cgalParamDefault{`2 s`}
+      \cgalParamNEnd
+      \cgalParamNBegin{velocity}
+        \cgalParamDescription{the constant `v` of the default speed `F = (v + k) g`, in inverse length units (as the curvature `k`)}
+        \cgalParamType{`double`}
+        \cgalParamDefault{`8 / L`}
+      \cgalParamNEnd
+      \cgalParamNBegin{time_step}
+        \cgalParamDescription{the explicit time step `dt`}
+        \cgalParamType{`double`}
+        \cgalParamDefault{`0.3 L / v`: a straight front advances `0.3 L` per step}
+      \cgalParamNEnd
+      \cgalParamNBegin{speed_function}
+        \cgalParamDescription{the speed `F` of the fronts; it then replaces `velocity`}
+        \cgalParamType{a model of `SpeedFunction`}
+        \cgalParamDefault{`Stopped_curvature_speed<Unit_field<K>>(v, {})`}
+      \cgalParamNEnd
+      \cgalParamNBegin{number_of_seeds}
+        \cgalParamDescription{the seeds placed at once each time no front is active}
+        \cgalParamType{`std::size_t`}
+        \cgalParamDefault{1}
+      \cgalParamNEnd
+      \cgalParamNBegin{random_seed}
+        \cgalParamDescription{the seed of the random generator that picks the seed points}
+        \cgalParamType{`unsigned int`}
+        \cgalParamDefault{0}
+      \cgalParamNEnd
+      \cgalParamNBegin{number_of_iterations}
+        \cgalParamDescription{the most deformation steps of `run()`}
+        \cgalParamType{`std::size_t`}
+        \cgalParamDefault{`100` times the bounding-box diagonal over `L`, plus 1000}
+      \cgalParamNEnd
+      \cgalParamNBegin{number_of_refinement_levels}
+        \cgalParamDescription{levels of detail after the initial shape (`refine()`, run at the end of `run()`)}
+        \cgalParamType{`unsigned int`}
+        \cgalParamDefault{0}
+      \cgalParamNEnd
+      \cgalParamNBegin{refinement_mode}
+        \cgalParamDescription{how the levels refine: `GLOBAL` (piecewise-smooth Loop), `ADAPTIVE` (the faces whose fitting error is above the threshold) or `AUTOMATIC` (from the variance of the fitting error)}
+        \cgalParamType{`Refinement_mode`}
+        \cgalParamDefault{`Refinement_mode::AUTOMATIC`}
+      \cgalParamNEnd
+      \cgalParamNBegin{variance_threshold}
+        \cgalParamDescription{the fitting-error variance above which a face is refined}
+        \cgalParamType{`double`}
+        \cgalParamDefault{`(s / 20)^2`}
+      \cgalParamNEnd
+    \cgalNamedParamsEnd
+
+    \throws std::invalid_argument if `tm` is not empty, there are fewer than 3 points, a coordinate
+    is not finite, all points are collinear, or a parameter is out of range (a length that is not
+    positive, `number_of_neighbors` below 3, `number_of_seeds` 0). `tm` is unchanged then.
+  */
+  template <class PointRange, class NamedParameters = parameters::Default_named_parameters>
+  Tangential_flow_reconstruction_3(const PointRange& points, TriangleMesh& tm,
+                                   const NamedParameters& np = parameters::default_values())
+    : tm_(tm),
+      field_(checked_points(points, tm, np),
+             parameters::number_of_neighbors(
+               parameters::choose_parameter(parameters::get_parameter(np, internal_np::number_of_neighbors), std::size_t(10)),
+               np)),
+      speed_(make_speed(np, 1.0)),
+      state_(get(CGAL::dynamic_vertex_property_t<unsigned char>(), tm))
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    constexpr const char* where = "Tangential_flow_reconstruction_3";
+    check_not_collinear(where);
+
+    spacing_ = CGAL::to_double(field_.average_spacing(6));
+    if(!(spacing_ > 0))
+      internal::throw_invalid_argument(where, "the points have no spread (all points coincide)");
+    L_ = choose_parameter(get_parameter(np, internal_np::target_edge_length), 2 * spacing_);
+    internal::check_positive(L_, where, "target_edge_length");
+    max_len_ = choose_parameter(get_parameter(np, internal_np::maximum_edge_length), 4.0 / 3.0 * L_);
+    min_len_ = choose_parameter(get_parameter(np, internal_np::minimum_edge_length), 0.6 * L_);
+    collision_ = choose_parameter(get_parameter(np, internal_np::collision_distance), 0.75 * L_);
+    visited_ = choose_parameter(get_parameter(np, internal_np::visited_distance), 2 * spacing_);
+    velocity_ = choose_parameter(get_parameter(np, internal_np::velocity), 8.0 / L_);
+    internal::check_positive(max_len_, where, "maximum_edge_length");
+    internal::check_positive(min_len_, where, "minimum_edge_length");
+    if(!(min_len_ < 0.5 * max_len_))
+      internal::throw_invalid_argument(where, "parameter 'minimum_edge_length' must be below half of 'maximum_edge_length'");
+    internal::check_positive(collision_, where, "collision_distance");
+    internal::check_positive(visited_, where, "visited_distance");
+    internal::check_positive(velocity_, where, "velocity");
+    dt_ = choose_parameter(get_parameter(np, internal_np::time_step), 0.3 * L_ / velocity_);
+    internal::check_positive(dt_, where, "time_step");
+    speed_ = make_speed(np, velocity_);
+    seeds_at_once_ = choose_parameter(get_parameter(np, internal_np::number_of_seeds), std::size_t(1));
+    if(seeds_at_once_ == 0)
+      internal::throw_invalid_argument(where, "parameter 'number_of_seeds' must be at least 1");
+    rng_.seed(choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u));
+    const double diagonal = bbox_diagonal();
+    max_iterations_ = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
+                                       static_cast<std::size_t>(100 * diagonal / L_) + 1000);
+    levels_ = choose_parameter(get_parameter(np, internal_np::number_of_refinement_levels), 0u);
+    mode_ = choose_parameter(get_parameter(np, internal_np::refinement_mode), Refinement_mode::AUTOMATIC);
+    variance_threshold_ = choose_parameter(get_parameter(np, internal_np::variance_threshold),
+                                           (spacing_ / 20) * (spacing_ / 20));
+    internal::check_non_negative(variance_threshold_, where, "variance_threshold");
+  }
+  /// @}
+
+  /// \name Seeds
+  /// @{
+
+  /*!
+    Adds the seed triangle `(p, q, r)` (points on or near the data; they are projected onto it).
+    The next step grows it. \throws std::invalid_argument if the triangle is degenerate or a
+    coordinate is not finite.
+  */
+  void add_seed_triangle(const Point_3& p, const Point_3& q, const Point_3& r)
+  {
+    constexpr const char* where = "Tangential_flow_reconstruction_3::add_seed_triangle";
+    for(const Point_3* x : {&p, &q, &r})
+      if(!internal::is_finite_point_3(*x))
+        internal::throw_invalid_argument(where, "a seed point has a coordinate that is not finite");
+    if(CGAL::collinear(p, q, r))
+      internal::throw_invalid_argument(where, "the seed triangle is degenerate");
+    place_seed(field_.project(p), field_.project(q), field_.project(r));
+  }
+  /// @}
+
+  /// \name Evolution
+  /// @{
+
+  /*!
+    Runs one deformation step (seeding first when no front is active, post stitching when all
+    fronts have stopped). Returns `false` when there is nothing left to do (then the status says
+    `converged`), `true` otherwise. The mesh is valid after every step.
+  */
+  bool step()
+  {
+    if(finished_)
+      return false;
+    if(count_active() == 0 && !post_stitch() && !start_seeds()) {
+      close_small_loops();
+      finished_ = true;
+      update_status();
+      status_.converged = true;
+      return false;
+    }
+    ++status_.iterations;
+    grow();
+    relax();
+    detect_collisions();
+    time_ += dt_;
+    update_status(false);
+    return true;
+  }
+
+  /*!
+    Runs `step()` until it returns `false`, the visitor stops it or `number_of_iterations` steps are
+    done; then removes the components of fewer than 8 faces (seeds that did not grow), and does
+    `number_of_refinement_levels` levels of detail (`refine()`). The visitor is called after every
+    step with a `Step_report` (phase `"growing"`), then with phase `"refining"` after each level.
+
+    \tparam Visitor a model of `Visitor` (or a `std::reference_wrapper` of one).
+  */
+  template <class Visitor = Default_visitor>
+  Tangential_flow_status run(Visitor&& visitor = Visitor())
+  {
+    const auto start = std::chrono::steady_clock::now();
+    Step_report report;
+    report.maximum_iterations = max_iterations_;
+    report.phase = "growing";
+    while(status_.iterations < max_iterations_ && step()) {
+      report.iteration = status_.iterations;
+      report.active = status_.active_vertices;
+      report.time = time_;
+      if(!internal::visit_step(visitor, report)) {
+        status_.cancelled = true;
+        break;
+      }
+    }
+    if(!status_.cancelled) {
+      remove_small_components();
+      for(unsigned level = 0; level < levels_; ++level) {
+        refine(1);
+        report.phase = "refining";
+        report.iteration = status_.iterations;
+        if(!internal::visit_step(visitor, report)) {
+          status_.cancelled = true;
+          break;
+        }
+      }
+    }
+    update_status();
+    status_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    internal::visit_finish(visitor, report);
+    return status_;
+  }
+
+  /*!
+    Does `levels` levels of detail (Duan, Yang, Qin, section 4) with `refine_by_fitting_error()`:
+    piecewise-smooth Loop of the whole mesh or adaptive refinement of the faces whose fitting-error
+    variance is above `variance_threshold`, as `refinement_mode` says; every new vertex is projected
+    onto the local tangent plane of its `k` nearest points. Returns the refinement report.
+  */
+  Fitting_refinement_report refine(unsigned levels)
+  {
+    const Field& field = field_;
+    auto distance = [&field](const Point_3& p) { return field.distance_to_surface(p); };
+    auto project = [&field](const Point_3& p) { return field.project(p); };
+    const Fitting_refinement_report report = refine_by_fitting_error(
+      tm_, distance,
+      parameters::variance_threshold(variance_threshold_,
+                                     parameters::refinement_mode(mode_, CGAL::parameters::number_of_iterations(levels)
+                                                                          .projection_functor(project))));
+    status_.refinement_levels += report.levels;
+    update_status();
+    return report;
+  }
+  /// @}
+
+  /// \name Access
+  /// @{
+
+  /// The mesh being grown.
+  const TriangleMesh& mesh() const { return tm_; }
+  /// The data field (points, tangent planes, visited marks).
+  const Field& field() const { return field_; }
+  /// The status so far.
+  const Tangential_flow_status& status() const { return status_; }
+  /// The state of boundary vertex `v` (meaningless for interior vertices).
+  Front_state front_state(vertex_descriptor v) const { return static_cast<Front_state>(get(state_, v)); }
+  /// Whether `v` is a boundary vertex that still moves.
+  bool is_active(vertex_descriptor v) const { return front_state(v) == Front_state::ACTIVE && is_border_vertex(v); }
+  /// The vertices stopped by a vertex-face collision with a transverse face (non-manifold candidates).
+  const std::vector<vertex_descriptor>& non_manifold_vertices() const { return non_manifold_; }
+  /// The average spacing `s` of the points.
+  double average_spacing() const { return spacing_; }
+  /// The target edge length `L`.
+  double target_edge_length() const { return L_; }
+  /// The time step `dt`.
+  double time_step() const { return dt_; }
+  /// @}
+
+private:
+  // ---------------------------------------------------------------- construction helpers
+  template <class PointRange, class NamedParameters>
+  static const PointRange& checked_points(const PointRange& points, const TriangleMesh& tm, const NamedParameters&)
+  {
+    constexpr const char* where = "Tangential_flow_reconstruction_3";
+    if(!CGAL::is_empty(tm))
+      internal::throw_invalid_argument(where, "the output mesh must be empty");
+    const std::size_t n = static_cast<std::size_t>(std::distance(std::begin(points), std::end(points)));
+    if(n < 3)
+      internal::throw_invalid_argument(where, "at least 3 points are needed, got " + std::to_string(n));
+    return points;
+  }
+
+  template <class NamedParameters>
+  static Speed_function make_speed(const NamedParameters& np, double v)
+  {
+    using parameters::get_parameter;
+    using Given = std::decay_t<decltype(get_parameter(np, internal_np::speed_function))>;
+    if constexpr(std::is_same<Given, CGAL::internal_np::Param_not_found>::value)
+      return Speed_function(v, Unit_field<Geom_traits>());
+    else
+      return get_parameter(np, internal_np::speed_function);
+  }
+
+  void check_not_collinear(const char* where) const
+  {
+    // the covariance of all the points: its middle eigenvalue vanishes when they are collinear
+    const std::size_t n = field_.size();
+    double c[3] = {0, 0, 0};
+    for(std::size_t i = 0; i < n; ++i)
+      for(int d = 0; d < 3; ++d)
+        c[d] += CGAL::to_double(field_.point(i)[d]) / double(n);
+    double m[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    for(std::size_t i = 0; i < n; ++i) {
+      double x[3];
+      for(int d = 0; d < 3; ++d)
+        x[d] = CGAL::to_double(field_.point(i)[d]) - c[d];
+      for(int a = 0; a < 3; ++a)
+        for(int b = 0; b < 3; ++b)
+          m[a][b] += x[a] * x[b];
+    }
+    // collinear iff the covariance has rank <= 1: every 2x2 minor vanishes (relative to the trace)
+    const double trace = m[0][0] + m[1][1] + m[2][2];
+    double minor = 0;
+    for(int a = 0; a < 3; ++a)
+      for(int b = a + 1; b < 3; ++b)
+        minor += m[a][a] * m[b][b] - m[a][b] * m[a][b];
+    if(!(trace > 0) || !(minor > 1e-12 * trace * trace))
+      internal::throw_invalid_argument(where, "all points are collinear (or coincide): no surface to reconstruct");
+  }
+
+  double bbox_diagonal() const
+  {
+    CGAL::Bbox_3 box;
+    for(std::size_t i = 0; i < field_.size(); ++i)
+      box += field_.point(i).bbox();
+    return std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                     CGAL::square(box.zmax() - box.zmin()));
+  }
+
+  // ---------------------------------------------------------------- mesh helpers
+  const Point_3& pos(vertex_descriptor v) const { return get(CGAL::vertex_point, tm_, v); }
+  void set_pos(vertex_descriptor v, const Point_3& p) { put(get(CGAL::vertex_point, tm_), v, p); }
+  void set_state(vertex_descriptor v, Front_state s) { put(state_, v, static_cast<unsigned char>(s)); }
+  static double len(const Vector_3& v) { return std::sqrt(CGAL::to_double(v.squared_length())); }
+  double dist(vertex_descriptor a, vertex_descriptor b) const { return len(pos(b) - pos(a)); }
+
+  bool is_border_vertex(vertex_descriptor v) const { return border_in(v) != boost::graph_traits<TriangleMesh>::null_halfedge(); }
+
+  // the border halfedge whose target is `v`, or null
+  halfedge_descriptor border_in(vertex_descriptor v) const
+  {
+    const halfedge_descriptor h0 = halfedge(v, tm_);
+    if(h0 == boost::graph_traits<TriangleMesh>::null_halfedge())
+      return h0;
+    for(halfedge_descriptor h : halfedges_around_target(h0, tm_))
+      if(is_border(h, tm_))
+        return h;
+    return boost::graph_traits<TriangleMesh>::null_halfedge();
+  }
+
+  Vector_3 face_normal(face_descriptor f) const
+  {
+    const halfedge_descriptor h = halfedge(f, tm_);
+    const Point_3& a = pos(source(h, tm_));
+    return CGAL::cross_product(pos(target(h, tm_)) - a, pos(target(next(h, tm_), tm_)) - a);
+  }
+
+  // the area-weighted normal of the faces around `v`, normalised
+  Vector_3 vertex_normal(vertex_descriptor v) const
+  {
+    Vector_3 n = CGAL::NULL_VECTOR;
+    for(face_descriptor f : faces_around_target(halfedge(v, tm_), tm_))
+      if(f != boost::graph_traits<TriangleMesh>::null_face())
+        n = n + face_normal(f);
+    const double l = len(n);
+    return l > 0 ? n / l : n;
+  }
+
+  // the outer angle of the boundary at `v`: 2 pi minus the angles of its faces at `v`
+  double outer_angle(vertex_descriptor v) const
+  {
+    double sum = 0;
+    for(halfedge_descriptor h : halfedges_around_target(halfedge(v, tm_), tm_)) {
+      if(is_border(h, tm_))
+        continue;
+      const Vector_3 a = pos(source(h, tm_)) - pos(v), b = pos(target(next(h, tm_), tm_)) - pos(v);
+      const double la = len(a), lb = len(b);
+      if(la > 0 && lb > 0)
+        sum += std::acos((std::max)(-1.0, (std::min)(1.0, CGAL::to_double(a * b) / (la * lb))));
+    }
+    return 2 * CGAL_PI - sum;
+  }
+
+  // whether b is within `hops` steps of a along a's boundary loop
+  bool near_along_front(halfedge_descriptor ha, vertex_descriptor b, int hops) const
+  {
+    halfedge_descriptor f = ha, r = ha;
+    for(int i = 0; i < hops; ++i) {
+      f = next(f, tm_);
+      r = prev(r, tm_);
+      if(target(f, tm_) == b || source(r, tm_) == b)
+        return true;
+    }
+    return false;
+  }
+
+  // the vertices within `hops` edges of a, sorted
+  std::vector<vertex_descriptor> mesh_ring(vertex_descriptor a, int hops) const
+  {
+    std::vector<vertex_descriptor> ring = {a}, seen = {a};
+    for(int i = 0; i < hops; ++i) {
+      std::vector<vertex_descriptor> next_ring;
+      for(vertex_descriptor v : ring)
+        for(vertex_descriptor w : vertices_around_target(halfedge(v, tm_), tm_))
+          if(std::find(seen.begin(), seen.end(), w) == seen.end()) {
+            seen.push_back(w);
+            next_ring.push_back(w);
+          }
+      ring.swap(next_ring);
+    }
+    std::sort(seen.begin(), seen.end());
+    return seen;
+  }
+
+  // whether b is within `hops` edges of a in the mesh (two fronts that meet are far apart in it)
+  bool near_in_mesh(vertex_descriptor a, vertex_descriptor b, int hops) const
+  {
+    const std::vector<vertex_descriptor> ring = mesh_ring(a, hops);
+    return std::binary_search(ring.begin(), ring.end(), b);
+  }
+
+  // the number of edges of the border loop of h, counted up to `cap`
+  std::size_t loop_size(halfedge_descriptor h, std::size_t cap = 8) const
+  {
+    std::size_t n = 0;
+    halfedge_descriptor g = h;
+    do {
+      ++n;
+      g = next(g, tm_);
+    } while(g != h && n < cap);
+    return n;
+  }
+
+  // ---------------------------------------------------------------- seeding
+  face_descriptor place_seed(const Point_3& p, const Point_3& q, const Point_3& r)
+  {
+    std::array<vertex_descriptor, 3> v;
+    const Point_3 ps[3] = {p, q, r};
+    for(int i = 0; i < 3; ++i) {
+      v[i] = add_vertex(tm_);
+      set_pos(v[i], ps[i]);
+      set_state(v[i], Front_state::ACTIVE);
+    }
+    const face_descriptor f = CGAL::Euler::add_face(v, tm_);
+    ++status_.seeds;
+    std::array<face_descriptor, 1> fs = {f};
+    field_.mark_visited_near(fs, tm_, FT(visited_));
+    return f;
+  }
+
+  // whether a vertex of the mesh lies within `r` of `p` (the grid of the last step, plus a scan of
+  // the vertices added since when the grid is empty)
+  bool mesh_near(const Point_3& p, double r)
+  {
+    bool found = false;
+    all_vertices_.for_each_near(p, r, [&](vertex_descriptor, double) { found = true; });
+    return found;
+  }
+
+  bool start_seeds()
+  {
+    const std::size_t n = field_.size();
+    std::size_t placed = 0;
+    std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+    rebuild_vertex_grid();
+    for(std::size_t attempts = 0; placed < seeds_at_once_ && attempts < n + 64; ++attempts) {
+      // a random unvisited point, else the next unvisited one after a rotating cursor
+      std::size_t i = pick(rng_);
+      if(field_.is_visited(i)) {
+        while(cursor_ < n && field_.is_visited(cursor_))
+          ++cursor_;
+        if(cursor_ >= n)
+          break;
+        i = cursor_;
+      }
+      if(mesh_near(field_.point(i), 2 * L_)) {
+        field_.set_visited(i); // under the mesh already (noise farther than visited_distance)
+        continue;
+      }
+      std::array<std::size_t, 3> tri;
+      if(!field_.seed_triangle(i, tri)) {
+        field_.set_visited(i); // an isolated point: no seed, and it stays unvisited in the status
+        ++isolated_;
+        continue;
+      }
+      const face_descriptor f = place_seed(field_.project(field_.point(tri[0])), field_.project(field_.point(tri[1])),
+                                           field_.project(field_.point(tri[2])));
+      for(std::size_t j : tri)
+        field_.set_visited(j);
+      ++placed;
+      for(vertex_descriptor v : vertices_around_face(halfedge(f, tm_), tm_))
+        all_vertices_.insert(pos(v), v);
+    }
+    return placed > 0;
+  }
+
+  // ---------------------------------------------------------------- growth
+  void collect_front()
+  {
+    front_.clear();
+    for(halfedge_descriptor h : halfedges(tm_))
+      if(is_border(h, tm_) && front_state(target(h, tm_)) == Front_state::ACTIVE)
+        front_.push_back(h);
+  }
+
+  std::size_t count_active()
+  {
+    collect_front();
+    return front_.size();
+  }
+
+  void grow()
+  {
+    collect_front();
+    const std::size_t n = front_.size();
+    std::vector<Point_3> target_point(n);
+    std::vector<unsigned char> stalled(n, 0);
+    const double max_step = 0.5 * L_;
+    const Field& field = field_;
+    const Speed_function& speed = speed_;
+    internal::parallel_for<ConcurrencyTag>(n, [&](std::size_t i) {
+      const halfedge_descriptor h = front_[i];
+      const Point_3& p = pos(target(h, tm_));
+      const auto frame = boundary_vertex_frame(h, tm_);
+      if(frame.tangential_normal == CGAL::NULL_VECTOR) {
+        stalled[i] = 1;
+        target_point[i] = p;
+        return;
+      }
+      Front_point<Geom_traits> q;
+      q.position = p;
+      q.normal = frame.tangential_normal;
+      q.curvature = frame.tangential_curvature;
+      q.time = time_;
+      const double F = CGAL::to_double(speed(q));
+      const double s = std::isfinite(F) ? (std::min)(max_step, (std::max)(0.0, F * dt_)) : 0.0;
+      const Point_3 moved = p + s * frame.tangential_normal;
+      const auto plane = field.tangent_plane(moved);
+      const Point_3 projected = Field::project(moved, plane);
+      // the neighbours lie around their centroid within their in-plane spread: a position much
+      // farther has left the data (an open border, or a gap), so the vertex stops there
+      const double spread = std::sqrt((std::max)(0.0, plane.eigenvalues[1] + plane.eigenvalues[2]));
+      if(!internal::is_finite_point_3(projected) || len(projected - plane.centroid) > 3 * spread + 0.5 * L_) {
+        stalled[i] = 1;
+        target_point[i] = p;
+        return;
+      }
+      target_point[i] = projected;
+    });
+    for(std::size_t i = 0; i < n; ++i) {
+      const vertex_descriptor v = target(front_[i], tm_);
+      if(stalled[i])
+        set_state(v, Front_state::STALLED);
+      else
+        set_pos(v, target_point[i]);
+    }
+  }
+
+  // ---------------------------------------------------------------- relaxation
+  void collect_region(std::vector<face_descriptor>& region) const
+  {
+    region.clear();
+    std::vector<vertex_descriptor> ring;
+    for(halfedge_descriptor h : front_)
+      ring.push_back(target(h, tm_));
+    // two rings of faces around the front
+    for(int r = 0; r < 2; ++r) {
+      std::vector<vertex_descriptor> next_ring;
+      for(vertex_descriptor v : ring)
+        for(face_descriptor f : faces_around_target(halfedge(v, tm_), tm_))
+          if(f != boost::graph_traits<TriangleMesh>::null_face()) {
+            region.push_back(f);
+            if(r == 0)
+              for(vertex_descriptor w : vertices_around_face(halfedge(f, tm_), tm_))
+                next_ring.push_back(w);
+          }
+      std::sort(next_ring.begin(), next_ring.end());
+      next_ring.erase(std::unique(next_ring.begin(), next_ring.end()), next_ring.end());
+      ring.swap(next_ring);
+    }
+    std::sort(region.begin(), region.end());
+    region.erase(std::unique(region.begin(), region.end()), region.end());
+  }
+
+  void relax()
+  {
+    std::vector<face_descriptor> region;
+    collect_region(region);
+    if(region.empty())
+      return;
+    // the stopped boundary vertices stay where they are until they are stitched
+    auto fixed = get(CGAL::dynamic_vertex_property_t<bool>(), tm_);
+    for(face_descriptor f : region)
+      for(vertex_descriptor v : vertices_around_face(halfedge(f, tm_), tm_)) {
+        put(fixed, v, front_state(v) != Front_state::ACTIVE && is_border_vertex(v));
+      }
+    std::vector<vertex_descriptor> created;
+    auto on_split = [&](vertex_descriptor nv, vertex_descriptor a, vertex_descriptor b) {
+      // a new vertex of a boundary edge is active when one end is; interior vertices are "active"
+      // so that they move if a collapse ever brings them to the border
+      const bool stopped = is_border_vertex(nv) && front_state(a) != Front_state::ACTIVE && front_state(b) != Front_state::ACTIVE;
+      set_state(nv, stopped ? Front_state::COLLIDED : Front_state::ACTIVE);
+      put(fixed, nv, stopped);
+      created.push_back(nv);
+    };
+    // 1. local subdivision: active faces much larger than the target get quadrisected
+    const double max_area = 2 * std::sqrt(3.0) / 4 * max_len_ * max_len_;
+    std::vector<face_descriptor> large;
+    for(face_descriptor f : region)
+      if(len(face_normal(f)) / 2 > max_area)
+        large.push_back(f);
+    if(!large.empty()) {
+      const Field& field = field_;
+      refine_faces(tm_, large,
+                   parameters::refinement_rule(Refinement_rule::MIDPOINT,
+                                               parameters::edge_split_visitor(std::ref(on_split)))
+                     .projection_functor([&field](const Point_3& p) { return field.project(p); }));
+      collect_region(region);
+    }
+    // 2. splits, collapses, flips and one round of tangential smoothing
+    relax_mesh_region(tm_, region,
+                      parameters::maximum_edge_length(max_len_,
+                                                      parameters::minimum_edge_length(
+                                                        min_len_, parameters::edge_split_visitor(std::ref(on_split))))
+                        .vertex_is_constrained_map(fixed)
+                        .number_of_relaxation_steps(1));
+    // 3. every vertex of the region back onto the data
+    collect_front();
+    collect_region(region);
+    std::vector<vertex_descriptor> vs;
+    for(face_descriptor f : region)
+      for(vertex_descriptor v : vertices_around_face(halfedge(f, tm_), tm_))
+        if(!(front_state(v) != Front_state::ACTIVE && is_border_vertex(v)))
+          vs.push_back(v);
+    std::sort(vs.begin(), vs.end());
+    vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+    std::vector<Point_3> projected(vs.size());
+    const Field& field = field_;
+    internal::parallel_for<ConcurrencyTag>(vs.size(), [&](std::size_t i) { projected[i] = field.project(pos(vs[i])); });
+    for(std::size_t i = 0; i < vs.size(); ++i)
+      if(internal::is_finite_point_3(projected[i]))
+        set_pos(vs[i], projected[i]);
+    field_.mark_visited_near(region, tm_, FT(visited_));
+  }
+
+  // ---------------------------------------------------------------- collisions and stitching
+  void rebuild_vertex_grid()
+  {
+    all_vertices_.clear(max_len_ + collision_);
+    for(vertex_descriptor v : vertices(tm_))
+      if(halfedge(v, tm_) != boost::graph_traits<TriangleMesh>::null_halfedge())
+        all_vertices_.insert(pos(v), v);
+  }
+
+  // whether b can be welded to a: a boundary vertex of another part of the front, on the same sheet
+  bool weldable(halfedge_descriptor ha, vertex_descriptor b, const Vector_3& na, double max_distance) const
+  {
+    const vertex_descriptor a = target(ha, tm_);
+    if(b == a || !is_border_vertex(b) || halfedge(a, b, tm_).second)
+      return false;
+    // fronts that meet are far apart in the mesh: vertices a few edges apart are one front (or the
+    // two sides of a seam), and welding them would add a spurious handle
+    if(near_along_front(ha, b, 3) || near_in_mesh(a, b, 6))
+      return false;
+    const Vector_3 ab = pos(b) - pos(a);
+    const double d = len(ab);
+    if(d > max_distance)
+      return false;
+    // in a's tangent plane, and on a sheet facing the same way (or another component)
+    if(d > 0 && std::abs(CGAL::to_double(na * ab)) > 0.5 * d)
+      return false;
+    // the two fronts face each other: each lies ahead of the other's tangential normal (across
+    // the seam of an earlier weld, the vertices turn their backs to each other)
+    const halfedge_descriptor hb = border_in(b);
+    const Vector_3 ta = boundary_vertex_frame(ha, tm_).tangential_normal;
+    const Vector_3 tb = boundary_vertex_frame(hb, tm_).tangential_normal;
+    return CGAL::to_double(ta * ab) >= 0 && CGAL::to_double(tb * ab) <= 0;
+  }
+
+  void detect_collisions()
+  {
+    rebuild_vertex_grid();
+    collect_front();
+    std::vector<vertex_descriptor> actives;
+    for(halfedge_descriptor h : front_)
+      actives.push_back(target(h, tm_));
+    for(vertex_descriptor a : actives) {
+      const halfedge_descriptor ha = border_in(a);
+      if(ha == boost::graph_traits<TriangleMesh>::null_halfedge() || front_state(a) != Front_state::ACTIVE)
+        continue; // welded or zipped into the interior meanwhile
+      const Vector_3 na = vertex_normal(a);
+      // vertex-vertex and vertex-edge: the closest boundary vertex (or boundary-edge midpoint)
+      vertex_descriptor best = boost::graph_traits<TriangleMesh>::null_vertex();
+      halfedge_descriptor best_edge = boost::graph_traits<TriangleMesh>::null_halfedge();
+      double best_d = collision_;
+      std::vector<vertex_descriptor> near;
+      all_vertices_.for_each_near(pos(a), collision_ + max_len_, [&](vertex_descriptor b, double) { near.push_back(b); });
+      for(vertex_descriptor b : near) {
+        if(is_dead(b))
+          continue;
+        if(weldable(ha, b, na, best_d)) {
+          best_d = dist(a, b);
+          best = b;
+          best_edge = boost::graph_traits<TriangleMesh>::null_halfedge();
+        }
+        // the boundary edge that ends at b: its midpoint
+        const halfedge_descriptor hb = border_in(b);
+        if(hb == boost::graph_traits<TriangleMesh>::null_halfedge() || source(hb, tm_) == a || b == a)
+          continue;
+        const Point_3 mid = CGAL::midpoint(pos(source(hb, tm_)), pos(b));
+        const double dm = len(mid - pos(a));
+        if(dm < best_d && weldable(ha, b, na, collision_ + max_len_) && weldable(ha, source(hb, tm_), na, collision_ + max_len_) &&
+           std::abs(CGAL::to_double(na * (mid - pos(a)))) <= 0.5 * dm) {
+          best_d = dm;
+          best = b;
+          best_edge = hb;
+        }
+      }
+      if(best != boost::graph_traits<TriangleMesh>::null_vertex()) {
+        ++status_.collisions;
+        vertex_descriptor b = best;
+        if(best_edge != boost::graph_traits<TriangleMesh>::null_halfedge()) {
+          // split the boundary edge at its midpoint and weld to the new vertex
+          const Point_3 mid = CGAL::midpoint(pos(source(best_edge, tm_)), pos(target(best_edge, tm_)));
+          internal::No_edge_tags no_tags;
+          internal::No_split_observer no_observer;
+          b = target(internal::split_triangle_edge_at(tm_, get(CGAL::vertex_point, tm_), edge(best_edge, tm_), mid, no_tags,
+                                                      no_observer, [](halfedge_descriptor, face_descriptor) {}),
+                     tm_);
+          set_state(b, Front_state::COLLIDED);
+        }
+        if(weld(a, b))
+          ++status_.stitches;
+        else
+          set_state(a, Front_state::COLLIDED);
+        continue;
+      }
+      // vertex-face: a non-adjacent interior face near a
+      if(vertex_face_collision(a, na, near))
+        ++status_.vertex_face_collisions;
+    }
+    // a front that shrinks keeps its density: short edges between active vertices are collapsed
+    collect_front();
+    for(halfedge_descriptor h : front_) {
+      const vertex_descriptor u = source(h, tm_), v = target(h, tm_);
+      if(is_dead(u) || is_dead(v))
+        continue;
+      const auto uv = halfedge(u, v, tm_);
+      if(!uv.second || uv.first != h || !is_border(h, tm_) || front_state(u) != Front_state::ACTIVE ||
+         front_state(v) != Front_state::ACTIVE || dist(u, v) >= min_len_ || loop_size(h) <= 3 ||
+         !CGAL::Euler::does_satisfy_link_condition(edge(h, tm_), tm_))
+        continue;
+      const Point_3 mid = CGAL::midpoint(pos(u), pos(v));
+      const vertex_descriptor w = CGAL::Euler::collapse_edge(edge(h, tm_), tm_);
+      dead_.push_back(w == u ? v : u);
+      set_pos(w, mid);
+    }
+    // fronts that close sharp notches (ears) and small loops
+    collect_front();
+    std::vector<vertex_descriptor> ears;
+    for(halfedge_descriptor h : front_)
+      ears.push_back(target(h, tm_));
+    zip(ears);
+    dead_.clear();
+  }
+
+  bool is_dead(vertex_descriptor v) const { return std::find(dead_.begin(), dead_.end(), v) != dead_.end(); }
+
+  bool vertex_face_collision(vertex_descriptor a, const Vector_3& na, const std::vector<vertex_descriptor>& near)
+  {
+    // the faces with a vertex within six rings of a are adjacent (the fronts that collide are farther apart)
+    const std::vector<vertex_descriptor> ring = mesh_ring(a, 6);
+    const double reach = 0.5 * collision_;
+    for(vertex_descriptor w : near) {
+      if(is_dead(w))
+        continue;
+      for(face_descriptor f : faces_around_target(halfedge(w, tm_), tm_)) {
+        if(f == boost::graph_traits<TriangleMesh>::null_face())
+          continue;
+        bool adjacent = false;
+        for(vertex_descriptor x : vertices_around_face(halfedge(f, tm_), tm_))
+          adjacent = adjacent || std::binary_search(ring.begin(), ring.end(), x);
+        if(adjacent)
+          continue;
+        // an interior face: none of its edges on the border
+        bool interior = true;
+        for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm_), tm_))
+          interior = interior && !is_border(opposite(h, tm_), tm_);
+        if(!interior)
+          continue;
+        const halfedge_descriptor h = halfedge(f, tm_);
+        const Point_3& p = pos(source(h, tm_));
+        const Point_3& q = pos(target(h, tm_));
+        const Point_3& r = pos(target(next(h, tm_), tm_));
+        const Point_3 samples[7] = {p, q, r, CGAL::midpoint(p, q), CGAL::midpoint(q, r), CGAL::midpoint(r, p), CGAL::centroid(p, q, r)};
+        double d = std::numeric_limits<double>::infinity();
+        for(const Point_3& s : samples)
+          d = (std::min)(d, len(s - pos(a)));
+        if(d > reach)
+          continue;
+        Vector_3 nf = face_normal(f);
+        const double lf = len(nf);
+        if(!(lf > 0))
+          continue;
+        nf = nf / lf;
+        const double cosine = std::abs(CGAL::to_double(nf * na));
+        const double off_plane = std::abs(CGAL::to_double(nf * (pos(a) - CGAL::centroid(p, q, r))));
+        if(cosine < 0.5) {
+          set_state(a, Front_state::NON_MANIFOLD);
+          non_manifold_.push_back(a);
+          return true;
+        }
+        if(off_plane < 0.3 * collision_) {
+          set_state(a, Front_state::COLLIDED); // sliding over the mesh itself: stop, stitch later
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // whether the faces around a and b face the same way, reversing b's component when they do not
+  // and it is another component; false when they are two sheets of one component
+  bool reconcile_orientations(vertex_descriptor a, vertex_descriptor b)
+  {
+    if(CGAL::to_double(vertex_normal(a) * vertex_normal(b)) >= 0)
+      return true;
+    // the faces of b's component (breadth first), and whether a is among its vertices
+    auto seen = get(CGAL::dynamic_face_property_t<bool>(), tm_);
+    for(face_descriptor f : faces(tm_))
+      put(seen, f, false);
+    std::vector<face_descriptor> component, stack;
+    const face_descriptor fb = face(opposite(border_in(b), tm_), tm_);
+    stack.push_back(fb);
+    put(seen, fb, true);
+    bool has_a = false;
+    while(!stack.empty()) {
+      const face_descriptor f = stack.back();
+      stack.pop_back();
+      component.push_back(f);
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm_), tm_)) {
+        has_a = has_a || target(h, tm_) == a;
+        const halfedge_descriptor o = opposite(h, tm_);
+        if(!is_border(o, tm_) && !get(seen, face(o, tm_))) {
+          put(seen, face(o, tm_), true);
+          stack.push_back(face(o, tm_));
+        }
+      }
+    }
+    if(has_a)
+      return false;
+    CGAL::Polygon_mesh_processing::reverse_face_orientations(component, tm_);
+    return true;
+  }
+
+  // welds the boundary vertices a and b (of two fronts): two bridge triangles on the side where the
+  // fronts are closer, then the collapse of the edge (a, b); the notch next to it is zipped
+  bool weld(vertex_descriptor a, vertex_descriptor b)
+  {
+    if(!reconcile_orientations(a, b))
+      return false;
+    const halfedge_descriptor ha_in = border_in(a), hb_in = border_in(b);
+    if(ha_in == boost::graph_traits<TriangleMesh>::null_halfedge() || hb_in == boost::graph_traits<TriangleMesh>::null_halfedge())
+      return false;
+    const vertex_descriptor a_prev = source(ha_in, tm_), a_next = target(next(ha_in, tm_), tm_);
+    const vertex_descriptor b_prev = source(hb_in, tm_), b_next = target(next(hb_in, tm_), tm_);
+    if(a_prev == b_next || a_next == b_prev || a_next == b || b_next == a)
+      return false;
+#ifdef DS_DEBUG_WELD
+    { bool same = false; std::size_t n = 0; halfedge_descriptor g = ha_in; do { if(target(g, tm_) == b) same = true; g = next(g, tm_); } while(g != ha_in && ++n < 100000);
+      std::cerr << "weld it=" << status_.iterations << " same_loop=" << same << " d=" << dist(a, b) << " stA=" << int(get(state_, a)) << " stB=" << int(get(state_, b)) << "\n"; }
+#endif
+    std::array<vertex_descriptor, 3> f1, f2;
+    if(dist(a_next, b_prev) <= dist(a_prev, b_next)) {
+      f1 = {b_prev, b, a};
+      f2 = {a, a_next, b_prev};
+    } else {
+      f1 = {a_prev, a, b};
+      f2 = {b, b_next, a_prev};
+    }
+    if(!CGAL::Euler::can_add_face(f1, tm_))
+      return false;
+    CGAL::Euler::add_face(f1, tm_);
+    if(!CGAL::Euler::can_add_face(f2, tm_) || CGAL::Euler::add_face(f2, tm_) == boost::graph_traits<TriangleMesh>::null_face()) {
+      // undo the first bridge triangle: the mesh is as before
+      const auto hf = halfedge(a, b, tm_);
+      CGAL::Euler::remove_face(is_border(hf.first, tm_) ? opposite(hf.first, tm_) : hf.first, tm_);
+      return false;
+    }
+    const Point_3 mid = CGAL::midpoint(pos(a), pos(b));
+    vertex_descriptor w = a;
+    const edge_descriptor e = edge(halfedge(a, b, tm_).first, tm_);
+    if(CGAL::Euler::does_satisfy_link_condition(e, tm_)) {
+      const vertex_descriptor removed_candidate_a = a, removed_candidate_b = b;
+      w = CGAL::Euler::collapse_edge(e, tm_);
+      dead_.push_back(w == removed_candidate_a ? removed_candidate_b : removed_candidate_a);
+      set_pos(w, mid);
+    }
+    set_state(w, Front_state::COLLIDED);
+    std::vector<vertex_descriptor> seam = {w};
+    zip(seam);
+    return true;
+  }
+
+  // whether the triangle (p, q, r) lies on the data: a data point near its centroid (a triangle that
+  // would cap a thin tube, or bridge a gap of the data, has none)
+  bool on_data(vertex_descriptor p, vertex_descriptor q, vertex_descriptor r) const
+  {
+    const Point_3 c = CGAL::centroid(pos(p), pos(q), pos(r));
+    return len(field_.point(field_.nearest_point(c)) - c) <= 0.6 * L_;
+  }
+
+  // closes the ears of the boundary at the given vertices and at the vertices they bring together
+  void zip(std::vector<vertex_descriptor>& stack)
+  {
+    const double max_outer = 70.0 * CGAL_PI / 180.0;
+    std::size_t budget = 16 * stack.size() + 64;
+    while(!stack.empty() && budget-- > 0) {
+      const vertex_descriptor v = stack.back();
+      stack.pop_back();
+      if(is_dead(v))
+        continue;
+      const halfedge_descriptor h_in = border_in(v);
+      if(h_in == boost::graph_traits<TriangleMesh>::null_halfedge())
+        continue;
+      const halfedge_descriptor h_out = next(h_in, tm_);
+      const vertex_descriptor u = source(h_in, tm_), x = target(h_out, tm_);
+      const std::size_t loop = loop_size(h_in);
+      const double outer = outer_angle(v);
+      if(loop == 3 && outer < CGAL_PI) { // (not the border of a lone triangle: its outer angles exceed pi)
+        // a triangular hole: close it
+        std::array<vertex_descriptor, 3> f = {u, v, x};
+        if(CGAL::Euler::can_add_face(f, tm_) && on_data(u, v, x)) {
+          CGAL::Euler::add_face(f, tm_);
+          ++status_.filled_holes;
+        }
+        continue;
+      }
+      if(loop == 3 || u == x || halfedge(u, x, tm_).second)
+        continue; // closing this ear would make an edge non-manifold
+      const bool small_loop = loop <= 7 && dist(u, x) < 2 * max_len_;
+      if(!(outer < max_outer || (small_loop && outer < CGAL_PI)))
+        continue;
+      std::array<vertex_descriptor, 3> f = {u, v, x};
+      if(!CGAL::Euler::can_add_face(f, tm_) || !on_data(u, v, x))
+        continue;
+      CGAL::Euler::add_face(f, tm_);
+      // the two vertices the ear brings together merge when close
+      const auto ux = halfedge(u, x, tm_);
+      if(dist(u, x) < collision_ && ux.second && CGAL::Euler::does_satisfy_link_condition(edge(ux.first, tm_), tm_)) {
+        const Point_3 mid = CGAL::midpoint(pos(u), pos(x));
+        const bool stopped = front_state(u) != Front_state::ACTIVE && front_state(x) != Front_state::ACTIVE;
+        const vertex_descriptor w = CGAL::Euler::collapse_edge(edge(ux.first, tm_), tm_);
+        dead_.push_back(w == u ? x : u);
+        set_pos(w, mid);
+        set_state(w, stopped ? Front_state::COLLIDED : Front_state::ACTIVE);
+        stack.push_back(w);
+      } else {
+        stack.push_back(u);
+        stack.push_back(x);
+      }
+    }
+  }
+
+  // post stitching: the closest pair of boundary vertices of stopped fronts that face each other
+  bool post_stitch()
+  {
+    if(post_stitch_budget_ == 0)
+      return false;
+    rebuild_vertex_grid();
+    const double reach = 2.5 * L_;
+    double best_d = reach;
+    vertex_descriptor best_a = boost::graph_traits<TriangleMesh>::null_vertex(), best_b = best_a;
+    for(halfedge_descriptor ha : halfedges(tm_)) {
+      if(!is_border(ha, tm_))
+        continue;
+      const vertex_descriptor a = target(ha, tm_);
+      if(front_state(a) == Front_state::NON_MANIFOLD)
+        continue;
+      const Vector_3 na = vertex_normal(a);
+      all_vertices_.for_each_near(pos(a), reach, [&](vertex_descriptor b, double) {
+        if(!weldable(ha, b, na, best_d) ||
+           std::find(failed_pairs_.begin(), failed_pairs_.end(), std::make_pair(a, b)) != failed_pairs_.end())
+          return;
+        best_d = dist(a, b);
+        best_a = a;
+        best_b = b;
+      });
+    }
+    if(best_a == boost::graph_traits<TriangleMesh>::null_vertex())
+      return false;
+    --post_stitch_budget_;
+    // activate the stopped vertices around the pair, then weld
+    for(vertex_descriptor v : {best_a, best_b}) {
+      halfedge_descriptor h = border_in(v);
+      for(int i = 0; i < 3; ++i) {
+        set_state(target(h, tm_), Front_state::ACTIVE);
+        set_state(source(h, tm_), Front_state::ACTIVE);
+        h = next(h, tm_);
+      }
+    }
+    const bool ok = weld(best_a, best_b);
+    if(ok)
+      ++status_.post_stitches;
+    else {
+      failed_pairs_.emplace_back(best_a, best_b);
+      failed_pairs_.emplace_back(best_b, best_a);
+    }
+    return true;
+  }
+
+  // boundary loops of at most five vertices are closed by triangles
+  // the holes left when every front has stopped: loops of at most 16 vertices, none of them
+  // non-manifold, are closed by ear clipping (the sharpest corner first), each triangle on the data
+  void close_small_loops()
+  {
+    std::vector<halfedge_descriptor> loops;
+    auto seen = get(CGAL::dynamic_halfedge_property_t<bool>(), tm_);
+    for(halfedge_descriptor h : halfedges(tm_))
+      put(seen, h, false);
+    for(halfedge_descriptor h : halfedges(tm_)) {
+      if(!is_border(h, tm_) || get(seen, h))
+        continue;
+      bool fillable = loop_size(h, 17) <= 16;
+      for(halfedge_descriptor g : halfedges_around_face(h, tm_)) {
+        put(seen, g, true);
+        fillable = fillable && front_state(target(g, tm_)) != Front_state::NON_MANIFOLD;
+      }
+      if(fillable)
+        loops.push_back(h);
+    }
+    for(halfedge_descriptor h : loops)
+      if(fill_loop(h))
+        ++status_.filled_holes;
+  }
+
+  bool fill_loop(halfedge_descriptor h)
+  {
+    for(std::size_t guard = 0; guard < 32; ++guard) {
+      const std::size_t n = loop_size(h, 17);
+      halfedge_descriptor best = boost::graph_traits<TriangleMesh>::null_halfedge();
+      double best_angle = CGAL_PI;
+      halfedge_descriptor g = h;
+      for(std::size_t i = 0; i < n; ++i, g = next(g, tm_)) {
+        const vertex_descriptor u = source(g, tm_), v = target(g, tm_), x = target(next(g, tm_), tm_);
+        const double a = outer_angle(v);
+        if(a < best_angle && (n == 3 || !halfedge(u, x, tm_).second) && on_data(u, v, x)) {
+          best_angle = a;
+          best = g;
+        }
+      }
+      if(best == boost::graph_traits<TriangleMesh>::null_halfedge())
+        return false;
+      std::array<vertex_descriptor, 3> f = {source(best, tm_), target(best, tm_), target(next(best, tm_), tm_)};
+      const halfedge_descriptor keep = prev(best, tm_);
+      if(!CGAL::Euler::can_add_face(f, tm_))
+        return false;
+      CGAL::Euler::add_face(f, tm_);
+      if(n == 3)
+        return true;
+      h = next(keep, tm_); // the new border edge (u, x)
+    }
+    return false;
+  }
+
+  void remove_small_components()
+  {
+    auto component_of = get(CGAL::dynamic_face_property_t<std::size_t>(), tm_);
+    const std::size_t none = std::size_t(-1);
+    for(face_descriptor f : faces(tm_))
+      put(component_of, f, none);
+    std::vector<std::vector<face_descriptor> > small;
+    std::size_t id = 0;
+    for(face_descriptor seed : faces(tm_)) {
+      if(get(component_of, seed) != none)
+        continue;
+      std::vector<face_descriptor> component, stack = {seed};
+      put(component_of, seed, id);
+      while(!stack.empty()) {
+        const face_descriptor f = stack.back();
+        stack.pop_back();
+        component.push_back(f);
+        for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm_), tm_)) {
+          const halfedge_descriptor o = opposite(h, tm_);
+          if(!is_border(o, tm_) && get(component_of, face(o, tm_)) == none) {
+            put(component_of, face(o, tm_), id);
+            stack.push_back(face(o, tm_));
+          }
+        }
+      }
+      if(component.size() < 8)
+        small.push_back(std::move(component));
+      ++id;
+    }
+    for(const auto& component : small) {
+      for(face_descriptor f : component)
+        CGAL::Euler::remove_face(halfedge(f, tm_), tm_);
+      ++status_.removed_components;
+    }
+  }
+
+  void update_status(bool topology = true)
+  {
+    status_.vertices = static_cast<std::size_t>(std::distance(vertices(tm_).begin(), vertices(tm_).end()));
+    status_.faces = static_cast<std::size_t>(std::distance(faces(tm_).begin(), faces(tm_).end()));
+    status_.active_vertices = count_active();
+    status_.unvisited_points = field_.size() - field_.number_of_visited() + isolated_;
+    status_.time = time_;
+    if(topology) {
+      const Mesh_topology t = mesh_topology(tm_);
+      status_.components = t.components;
+      status_.boundary_loops = t.boundary_loops;
+    }
+  }
+
+  TriangleMesh& tm_;
+  Field field_;
+  Speed_function speed_;
+  typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<unsigned char> >::type state_;
+  double spacing_ = 0, L_ = 0, max_len_ = 0, min_len_ = 0, collision_ = 0, visited_ = 0, velocity_ = 0, dt_ = 0;
+  double variance_threshold_ = 0;
+  std::size_t seeds_at_once_ = 1, max_iterations_ = 0, cursor_ = 0, post_stitch_budget_ = 100000;
+  unsigned levels_ = 0;
+  Refinement_mode mode_ = Refinement_mode::AUTOMATIC;
+  std::mt19937 rng_;
+  double time_ = 0;
+  bool finished_ = false;
+  Tangential_flow_status status_;
+  std::vector<halfedge_descriptor> front_;
+  std::vector<vertex_descriptor> dead_, non_manifold_;
+  std::vector<std::pair<vertex_descriptor, vertex_descriptor> > failed_pairs_;
+  std::size_t isolated_ = 0;
+  internal::Spatial_hash_3<vertex_descriptor> all_vertices_;
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceRef
+
+  Reconstructs the surface of the unorganized points `points` into the empty mesh `tm` by the
+  tangential flow (the 2.5D active contour): `Tangential_flow_reconstruction_3` run to the end.
+  Each object of the data becomes a connected component of `tm`.
+
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or `CGAL::Parallel_if_available_tag`.
+  \tparam PointRange a model of `ConstRange` whose value type is the key type of the point map.
+  \tparam TriangleMesh a model of `MutableFaceGraph` (tested with `CGAL::Surface_mesh`).
+
+  \param points the data points (no normals needed).
+  \param tm the output mesh, empty on entry.
+  \param np the named parameters of the `Tangential_flow_reconstruction_3` constructor, and:
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{visitor}
+      \cgalParamDescription{called after each step}
+      \cgalParamType{a model of `Visitor`}
+      \cgalParamDefault{`Default_visitor`}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  \returns the status of the run.
+  \throws std::invalid_argument as the constructor does; `tm` is unchanged then.
+*/
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class PointRange, class TriangleMesh,
+          class NamedParameters = parameters::Default_named_parameters>
+Tangential_flow_status reconstruct_by_tangential_flow(const PointRange& points, TriangleMesh& tm,
+                                                      const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using Given = std::decay_t<decltype(get_parameter(np, internal_np::speed_function))>;
+  using Speed = std::conditional_t<std::is_same<Given, CGAL::internal_np::Param_not_found>::value, CGAL::Default, Given>;
+  Tangential_flow_reconstruction_3<TriangleMesh, ConcurrencyTag, Speed> reconstruction(points, tm, np);
+  auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor), Default_visitor());
+  return reconstruction.run(visitor);
+}
+
+} // namespace Deformable_surface
+} // namespace CGAL
+
+#endif
