@@ -1,3 +1,4 @@
 # One short program per use case; binaries go to bin/.
 ds_add_program(point_set_tangent_planes)
 ds_add_program(subdivide_mesh)
+ds_add_program(reconstruct_point_cloud)

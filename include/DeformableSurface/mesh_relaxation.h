@@ -161,14 +161,23 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
   using Vector = typename CGAL::Kernel_traits<Point>::Kernel::Vector_3;
 
   Relaxation_report report;
+  // the region is tracked as a list of faces (plus a mark), so that the work is proportional to
+  // the region, not to the mesh: a growing front relaxes a thin band of a large mesh at each step
+  // (dynamic maps start at `false`)
   auto in_region = get(CGAL::dynamic_face_property_t<bool>(), tm);
-  for(face_descriptor f : faces(tm))
-    put(in_region, f, false);
-  for(face_descriptor f : face_range)
+  auto gone = get(CGAL::dynamic_face_property_t<bool>(), tm);
+  std::vector<face_descriptor> region_faces(std::begin(face_range), std::end(face_range));
+  for(face_descriptor f : region_faces)
     put(in_region, f, true);
-  auto region_edge = [&](edge_descriptor e) {
-    const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
-    return (!is_border(h, tm) && get(in_region, face(h, tm))) || (!is_border(o, tm) && get(in_region, face(o, tm)));
+  auto region_edges = [&]() {
+    std::vector<edge_descriptor> es;
+    for(face_descriptor f : region_faces)
+      if(!get(gone, f))
+        for(halfedge_descriptor g : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+          es.push_back(edge(g, tm));
+    std::sort(es.begin(), es.end());
+    es.erase(std::unique(es.begin(), es.end()), es.end());
+    return es;
   };
   auto is_fixed = [&](vertex_descriptor v) { return internal::tag_of(fixed, v); };
   auto len = [&](halfedge_descriptor h) { return internal::length_of(Vector(get(vpm, source(h, tm)), get(vpm, target(h, tm)))); };
@@ -186,10 +195,13 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
       if(l > max_len)
         queue.emplace(l, e);
     };
-    for(edge_descriptor e : edges(tm))
-      if(region_edge(e))
-        push(e);
-    while(!queue.empty()) {
+    const std::vector<edge_descriptor> initial = region_edges();
+    for(edge_descriptor e : initial)
+      push(e);
+    // a bound that only degenerate faces reach (coincident vertices make a median as long as the
+    // edge it splits): well-shaped regions need a few splits per edge
+    const std::size_t max_splits = 64 * initial.size() + 1024;
+    while(!queue.empty() && report.splits < max_splits) {
       const Item item = queue.top();
       queue.pop();
       const edge_descriptor e = item.second;
@@ -203,8 +215,11 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
           const bool region = get(in_region, old);
           put(in_region, face(n, tm), region);
           put(in_region, face(opposite(n, tm), tm), region);
-          if(region)
+          if(region) {
+            region_faces.push_back(face(n, tm));
+            region_faces.push_back(face(opposite(n, tm), tm));
             push(edge(n, tm));
+          }
         });
       const edge_descriptor half1 = edge(hv, tm), half2 = edge(next(hv, tm), tm);
       ++report.splits;
@@ -216,12 +231,12 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
   // 2. collapses
   if(min_len > 0) {
     std::vector<edge_descriptor> candidates;
-    for(edge_descriptor e : edges(tm))
-      if(region_edge(e) && len(halfedge(e, tm)) < min_len)
+    std::sort(region_faces.begin(), region_faces.end());
+    region_faces.erase(std::unique(region_faces.begin(), region_faces.end()), region_faces.end());
+    for(edge_descriptor e : region_edges())
+      if(len(halfedge(e, tm)) < min_len)
         candidates.push_back(e);
     auto removed = get(CGAL::dynamic_edge_property_t<bool>(), tm);
-    for(edge_descriptor e : edges(tm))
-      put(removed, e, false);
     for(edge_descriptor e : candidates) {
       if(get(removed, e))
         continue;
@@ -258,6 +273,7 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
         if(!is_border(g, tm)) {
           put(removed, edge(next(g, tm), tm), true);
           put(removed, edge(prev(g, tm), tm), true);
+          put(gone, face(g, tm), true);
         }
       const vertex_descriptor kept = CGAL::Euler::collapse_edge(e, tm);
       put(vpm, kept, target_point);
@@ -275,8 +291,8 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
     for(int round = 0; round < 3; ++round) {
       std::size_t flipped = 0;
       std::vector<edge_descriptor> es;
-      for(edge_descriptor e : edges(tm))
-        if(region_edge(e) && !is_border(e, tm) && !internal::tag_of(locked, e))
+      for(edge_descriptor e : region_edges())
+        if(!is_border(e, tm) && !internal::tag_of(locked, e))
           es.push_back(e);
       for(edge_descriptor e : es) {
         const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
@@ -312,7 +328,14 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
   // 4. tangential smoothing
   for(unsigned step = 0; step < smoothing; ++step) {
     std::vector<std::pair<vertex_descriptor, Point> > moves;
-    for(vertex_descriptor v : vertices(tm)) {
+    std::vector<vertex_descriptor> region_vertices;
+    for(face_descriptor f : region_faces)
+      if(!get(gone, f))
+        for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+          region_vertices.push_back(v);
+    std::sort(region_vertices.begin(), region_vertices.end());
+    region_vertices.erase(std::unique(region_vertices.begin(), region_vertices.end()), region_vertices.end());
+    for(vertex_descriptor v : region_vertices) {
       if(is_fixed(v) || CGAL::is_border(v, tm) || halfedge(v, tm) == GT::null_halfedge())
         continue;
       bool touches_region = false, touches_locked = false;

@@ -22,6 +22,7 @@
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -77,7 +78,8 @@ enum class Front_state : unsigned char
   ACTIVE,        ///< moves along its tangential normal
   COLLIDED,      ///< stopped by a collision with another front, waiting to be stitched
   STALLED,       ///< stopped because its speed vanished or its tangent plane was lost
-  NON_MANIFOLD   ///< stopped by a vertex-face collision with a non-adjacent, transverse interior face
+  NON_MANIFOLD,  ///< a junction vertex of a non-manifold surface (not produced by this release: transverse vertex-face collisions are recorded by `non_manifold_vertices()` and stop the vertex as `COLLIDED`)
+  INTERIOR       ///< not on the boundary (any more)
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -441,7 +443,8 @@ public:
   Front_state front_state(vertex_descriptor v) const { return static_cast<Front_state>(get(state_, v)); }
   /// Whether `v` is a boundary vertex that still moves.
   bool is_active(vertex_descriptor v) const { return front_state(v) == Front_state::ACTIVE && is_border_vertex(v); }
-  /// The vertices stopped by a vertex-face collision with a transverse face (non-manifold candidates).
+  /// The vertices stopped by a vertex-face collision with a transverse interior face (non-manifold
+  /// candidates), in the order of detection; some may have been removed from the mesh since.
   const std::vector<vertex_descriptor>& non_manifold_vertices() const { return non_manifold_; }
   /// The average spacing `s` of the points.
   double average_spacing() const { return spacing_; }
@@ -680,12 +683,20 @@ private:
   }
 
   // ---------------------------------------------------------------- growth
+  // the border halfedges whose targets are active (a scan of the vertices: reading a mark is cheap,
+  // and only the active ones are walked around)
   void collect_front()
   {
     front_.clear();
-    for(halfedge_descriptor h : halfedges(tm_))
-      if(is_border(h, tm_) && front_state(target(h, tm_)) == Front_state::ACTIVE)
+    for(vertex_descriptor v : vertices(tm_)) {
+      if(front_state(v) != Front_state::ACTIVE)
+        continue;
+      const halfedge_descriptor h = border_in(v);
+      if(h == boost::graph_traits<TriangleMesh>::null_halfedge())
+        set_state(v, Front_state::INTERIOR);
+      else
         front_.push_back(h);
+    }
   }
 
   std::size_t count_active()
@@ -781,10 +792,10 @@ private:
       }
     std::vector<vertex_descriptor> created;
     auto on_split = [&](vertex_descriptor nv, vertex_descriptor a, vertex_descriptor b) {
-      // a new vertex of a boundary edge is active when one end is; interior vertices are "active"
-      // so that they move if a collapse ever brings them to the border
-      const bool stopped = is_border_vertex(nv) && front_state(a) != Front_state::ACTIVE && front_state(b) != Front_state::ACTIVE;
-      set_state(nv, stopped ? Front_state::COLLIDED : Front_state::ACTIVE);
+      // a new vertex of a boundary edge is active when one end is
+      const bool border = is_border_vertex(nv);
+      const bool stopped = border && front_state(a) != Front_state::ACTIVE && front_state(b) != Front_state::ACTIVE;
+      set_state(nv, !border ? Front_state::INTERIOR : stopped ? Front_state::COLLIDED : Front_state::ACTIVE);
       put(fixed, nv, stopped);
       created.push_back(nv);
     };
@@ -814,9 +825,13 @@ private:
     collect_region(region);
     std::vector<vertex_descriptor> vs;
     for(face_descriptor f : region)
-      for(vertex_descriptor v : vertices_around_face(halfedge(f, tm_), tm_))
-        if(!(front_state(v) != Front_state::ACTIVE && is_border_vertex(v)))
+      for(vertex_descriptor v : vertices_around_face(halfedge(f, tm_), tm_)) {
+        const bool border = is_border_vertex(v);
+        if(border && front_state(v) == Front_state::INTERIOR)
+          set_state(v, Front_state::ACTIVE); // an interior vertex that a collapse moved onto the front
+        if(!(front_state(v) != Front_state::ACTIVE && border))
           vs.push_back(v);
+      }
     std::sort(vs.begin(), vs.end());
     vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
     std::vector<Point_3> projected(vs.size());
@@ -825,7 +840,15 @@ private:
     for(std::size_t i = 0; i < vs.size(); ++i)
       if(internal::is_finite_point_3(projected[i]))
         set_pos(vs[i], projected[i]);
-    field_.mark_visited_near(region, tm_, FT(visited_));
+    // the data under the faces of the front (the new ones) are flowed over
+    std::vector<face_descriptor> band;
+    for(halfedge_descriptor h : front_)
+      for(face_descriptor f : faces_around_target(h, tm_))
+        if(f != boost::graph_traits<TriangleMesh>::null_face())
+          band.push_back(f);
+    std::sort(band.begin(), band.end());
+    band.erase(std::unique(band.begin(), band.end()), band.end());
+    field_.mark_visited_near(band, tm_, FT(visited_));
   }
 
   // ---------------------------------------------------------------- collisions and stitching
@@ -953,19 +976,16 @@ private:
 
   bool vertex_face_collision(vertex_descriptor a, const Vector_3& na, const std::vector<vertex_descriptor>& near)
   {
-    // the faces with a vertex within six rings of a are adjacent (the fronts that collide are farther apart)
-    const std::vector<vertex_descriptor> ring = mesh_ring(a, 6);
+    // the faces with a vertex within six rings of a are adjacent (the fronts that collide are
+    // farther apart); the ring is gathered only when a face is near enough to matter
+    std::vector<vertex_descriptor> ring;
+    bool has_ring = false;
     const double reach = 0.5 * collision_;
     for(vertex_descriptor w : near) {
       if(is_dead(w))
         continue;
       for(face_descriptor f : faces_around_target(halfedge(w, tm_), tm_)) {
         if(f == boost::graph_traits<TriangleMesh>::null_face())
-          continue;
-        bool adjacent = false;
-        for(vertex_descriptor x : vertices_around_face(halfedge(f, tm_), tm_))
-          adjacent = adjacent || std::binary_search(ring.begin(), ring.end(), x);
-        if(adjacent)
           continue;
         // an interior face: none of its edges on the border
         bool interior = true;
@@ -983,6 +1003,15 @@ private:
           d = (std::min)(d, len(s - pos(a)));
         if(d > reach)
           continue;
+        if(!has_ring) {
+          ring = mesh_ring(a, 6);
+          has_ring = true;
+        }
+        bool adjacent = false;
+        for(vertex_descriptor x : vertices_around_face(halfedge(f, tm_), tm_))
+          adjacent = adjacent || std::binary_search(ring.begin(), ring.end(), x);
+        if(adjacent)
+          continue;
         Vector_3 nf = face_normal(f);
         const double lf = len(nf);
         if(!(lf > 0))
@@ -991,7 +1020,9 @@ private:
         const double cosine = std::abs(CGAL::to_double(nf * na));
         const double off_plane = std::abs(CGAL::to_double(nf * (pos(a) - CGAL::centroid(p, q, r))));
         if(cosine < 0.5) {
-          set_state(a, Front_state::NON_MANIFOLD);
+          // a transverse sheet: recorded as a non-manifold candidate; the vertex stops like a
+          // collided one (its hole is stitched or closed), the junction itself is not built
+          set_state(a, Front_state::COLLIDED);
           non_manifold_.push_back(a);
           return true;
         }
@@ -1089,10 +1120,12 @@ private:
 
   // whether the triangle (p, q, r) lies on the data: a data point near its centroid (a triangle that
   // would cap a thin tube, or bridge a gap of the data, has none)
-  bool on_data(vertex_descriptor p, vertex_descriptor q, vertex_descriptor r) const
+  // (`relative` also accepts the sagitta of a larger triangle on a curved surface: a fraction of its longest edge)
+  bool on_data(vertex_descriptor p, vertex_descriptor q, vertex_descriptor r, double relative = 0) const
   {
     const Point_3 c = CGAL::centroid(pos(p), pos(q), pos(r));
-    return len(field_.point(field_.nearest_point(c)) - c) <= 0.6 * L_;
+    const double longest = (std::max)({dist(p, q), dist(q, r), dist(r, p)});
+    return len(field_.point(field_.nearest_point(c)) - c) <= (std::max)(0.6 * L_, relative * longest);
   }
 
   // closes the ears of the boundary at the given vertices and at the vertices they bring together
@@ -1195,18 +1228,18 @@ private:
   }
 
   // boundary loops of at most five vertices are closed by triangles
-  // the holes left when every front has stopped: loops of at most 16 vertices, none of them
-  // non-manifold, are closed by ear clipping (the sharpest corner first), each triangle on the data
+  // the holes left when every front has stopped: loops of at most 64 vertices, none of them
+  // non-manifold, are triangulated (`Polygon_mesh_processing::triangulate_hole()`) when every
+  // triangle of the patch lies on the data (else the patch is removed again: a loop around a thin
+  // tube, or around a gap of the data, stays open), then the patch is relaxed and projected
   void close_small_loops()
   {
     std::vector<halfedge_descriptor> loops;
     auto seen = get(CGAL::dynamic_halfedge_property_t<bool>(), tm_);
-    for(halfedge_descriptor h : halfedges(tm_))
-      put(seen, h, false);
     for(halfedge_descriptor h : halfedges(tm_)) {
       if(!is_border(h, tm_) || get(seen, h))
         continue;
-      bool fillable = loop_size(h, 17) <= 16;
+      bool fillable = loop_size(h, 65) <= 64;
       for(halfedge_descriptor g : halfedges_around_face(h, tm_)) {
         put(seen, g, true);
         fillable = fillable && front_state(target(g, tm_)) != Front_state::NON_MANIFOLD;
@@ -1215,37 +1248,35 @@ private:
         loops.push_back(h);
     }
     for(halfedge_descriptor h : loops)
-      if(fill_loop(h))
+      if(fill_hole(h))
         ++status_.filled_holes;
   }
 
-  bool fill_loop(halfedge_descriptor h)
+  bool fill_hole(halfedge_descriptor h)
   {
-    for(std::size_t guard = 0; guard < 32; ++guard) {
-      const std::size_t n = loop_size(h, 17);
-      halfedge_descriptor best = boost::graph_traits<TriangleMesh>::null_halfedge();
-      double best_angle = CGAL_PI;
-      halfedge_descriptor g = h;
-      for(std::size_t i = 0; i < n; ++i, g = next(g, tm_)) {
-        const vertex_descriptor u = source(g, tm_), v = target(g, tm_), x = target(next(g, tm_), tm_);
-        const double a = outer_angle(v);
-        if(a < best_angle && (n == 3 || !halfedge(u, x, tm_).second) && on_data(u, v, x)) {
-          best_angle = a;
-          best = g;
-        }
-      }
-      if(best == boost::graph_traits<TriangleMesh>::null_halfedge())
-        return false;
-      std::array<vertex_descriptor, 3> f = {source(best, tm_), target(best, tm_), target(next(best, tm_), tm_)};
-      const halfedge_descriptor keep = prev(best, tm_);
-      if(!CGAL::Euler::can_add_face(f, tm_))
-        return false;
-      CGAL::Euler::add_face(f, tm_);
-      if(n == 3)
-        return true;
-      h = next(keep, tm_); // the new border edge (u, x)
+    std::vector<face_descriptor> patch;
+    CGAL::Polygon_mesh_processing::triangulate_hole(tm_, h, std::back_inserter(patch));
+    bool on = !patch.empty();
+    for(face_descriptor f : patch) {
+      const halfedge_descriptor g = halfedge(f, tm_);
+      on = on && on_data(source(g, tm_), target(g, tm_), target(next(g, tm_), tm_), 0.3);
     }
-    return false;
+    if(!on) {
+      for(face_descriptor f : patch)
+        CGAL::Euler::remove_face(halfedge(f, tm_), tm_);
+      return false;
+    }
+    for(face_descriptor f : patch)
+      for(vertex_descriptor v : vertices_around_face(halfedge(f, tm_), tm_))
+        if(!is_border_vertex(v))
+          set_state(v, Front_state::INTERIOR);
+    // valence flips and smoothing of the patch (no splits: the patch of a long hole can hold
+    // slivers whose splits never end), then its vertices back onto the data
+    relax_mesh_region(tm_, patch, CGAL::parameters::number_of_relaxation_steps(2));
+    for(face_descriptor f : patch)
+      for(vertex_descriptor v : vertices_around_face(halfedge(f, tm_), tm_))
+        set_pos(v, field_.project(pos(v)));
+    return true;
   }
 
   void remove_small_components()
