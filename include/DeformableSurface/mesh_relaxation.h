@@ -210,7 +210,7 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
         continue; // stale
       const Point mid = internal::midpoint_of(get(vpm, source(h, tm)), get(vpm, target(h, tm)));
       // split, and triangulate the faces on both sides from the new vertex
-      const halfedge_descriptor hv = internal::split_triangle_edge_at(
+      const auto halves = internal::split_triangle_edge_at(
         tm, vpm, e, mid, locked, observer, [&](halfedge_descriptor n, face_descriptor old) {
           const bool region = get(in_region, old);
           put(in_region, face(n, tm), region);
@@ -221,7 +221,7 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
             push(edge(n, tm));
           }
         });
-      const edge_descriptor half1 = edge(hv, tm), half2 = edge(next(hv, tm), tm);
+      const edge_descriptor half1 = edge(halves.first, tm), half2 = edge(halves.second, tm);
       ++report.splits;
       push(half1);
       push(half2);

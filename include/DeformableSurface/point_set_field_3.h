@@ -25,6 +25,7 @@
 #include <CGAL/Kernel/global_functions_3.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 
 #include <algorithm>
 #include <array>
@@ -278,6 +279,71 @@ public:
   {
     const Vector_3 d = q - plane.centroid;
     return q - (d * plane.normal) * plane.normal;
+  }
+
+  /*!
+    The projection of `q` onto the local surface of order 2: the height field `z = f(x, y)`, a
+    quadratic polynomial fitted by least squares to the `number_of_neighbors()` nearest points in the
+    frame of their tangent plane (an osculating jet, as in Cazals and Pouget), evaluated above the
+    footprint of `q` on the plane. On a curved surface it removes the bias of the plane, whose
+    centroid lies inside the curvature by about `r^2 / 2R` (`r` the neighbourhood radius); it falls
+    back to `project()` with fewer than 6 neighbours, when the neighbours do not span the plane, or
+    when their variance along the normal exceeds 2% of the in-plane one (a crease or a corner).
+  */
+  Point_3 project_onto_quadric(const Point_3& q) const
+  {
+    const std::size_t k = (std::min)(k_, size());
+    Knn search(*tree_, q, static_cast<unsigned int>(k), FT(0), true, distance());
+    const Tangent_plane plane = fit_plane(search);
+    // at a crease or a corner (a large normal variance) a smooth quadric rounds the feature off
+    // and the plane is the safer estimate
+    if(k < 6 || plane.normal == CGAL::NULL_VECTOR ||
+       plane.eigenvalues[0] > 0.02 * (plane.eigenvalues[1] + plane.eigenvalues[2]))
+      return project(q, plane);
+    // an orthonormal frame (u, v, n) at the centroid
+    const Eigen::Vector3d n(CGAL::to_double(plane.normal.x()), CGAL::to_double(plane.normal.y()),
+                            CGAL::to_double(plane.normal.z()));
+    const Eigen::Vector3d u = (std::abs(n.x()) < 0.9 ? n.cross(Eigen::Vector3d::UnitX()) : n.cross(Eigen::Vector3d::UnitY())).normalized();
+    const Eigen::Vector3d v = n.cross(u);
+    const Eigen::Vector3d c(CGAL::to_double(plane.centroid.x()), CGAL::to_double(plane.centroid.y()),
+                            CGAL::to_double(plane.centroid.z()));
+    auto local = [&](const Point_3& p) {
+      const Eigen::Vector3d d = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())) - c;
+      return Eigen::Vector3d(d.dot(u), d.dot(v), d.dot(n));
+    };
+    double scale = 0;
+    for(auto it = search.begin(); it != search.end(); ++it) {
+      const Eigen::Vector3d l = local(points_[it->first]);
+      scale = (std::max)({scale, std::abs(l.x()), std::abs(l.y())});
+    }
+    if(!(scale > 0))
+      return project(q, plane);
+    auto basis = [&](double x, double y) {
+      x /= scale;
+      y /= scale;
+      Eigen::Matrix<double, 6, 1> phi;
+      phi << 1, x, y, x * x, x * y, y * y;
+      return phi;
+    };
+    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+    for(auto it = search.begin(); it != search.end(); ++it) {
+      const Eigen::Vector3d l = local(points_[it->first]);
+      const Eigen::Matrix<double, 6, 1> phi = basis(l.x(), l.y());
+      A.noalias() += phi * phi.transpose();
+      b.noalias() += phi * l.z();
+    }
+    const Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 6, 6> > qr(A);
+    if(qr.rank() < 6)
+      return project(q, plane);
+    const Eigen::Matrix<double, 6, 1> coefficients = qr.solve(b);
+    const Eigen::Vector3d lq = local(q);
+    const double z = basis(lq.x(), lq.y()).dot(coefficients);
+    // far outside the neighbourhood the polynomial means nothing
+    if(!std::isfinite(z) || std::abs(z) > scale || std::abs(lq.x()) > 2 * scale || std::abs(lq.y()) > 2 * scale)
+      return project(q, plane);
+    const Eigen::Vector3d out = c + lq.x() * u + lq.y() * v + z * n;
+    return Point_3(out.x(), out.y(), out.z());
   }
 
   /// The distance from `q` to its local tangent plane: the distance to the local surface.

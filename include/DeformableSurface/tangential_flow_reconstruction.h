@@ -418,7 +418,7 @@ public:
   {
     const Field& field = field_;
     auto distance = [&field](const Point_3& p) { return field.distance_to_surface(p); };
-    auto project = [&field](const Point_3& p) { return field.project(p); };
+    auto project = [&field](const Point_3& p) { return field.project_onto_quadric(p); };
     const Fitting_refinement_report report = refine_by_fitting_error(
       tm_, distance,
       parameters::variance_threshold(variance_threshold_,
@@ -810,7 +810,7 @@ private:
       refine_faces(tm_, large,
                    parameters::refinement_rule(Refinement_rule::MIDPOINT,
                                                parameters::edge_split_visitor(std::ref(on_split)))
-                     .projection_functor([&field](const Point_3& p) { return field.project(p); }));
+                     .projection_functor([&field](const Point_3& p) { return field.project_onto_quadric(p); }));
       collect_region(region);
     }
     // 2. splits, collapses, flips and one round of tangential smoothing
@@ -836,7 +836,7 @@ private:
     vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
     std::vector<Point_3> projected(vs.size());
     const Field& field = field_;
-    internal::parallel_for<ConcurrencyTag>(vs.size(), [&](std::size_t i) { projected[i] = field.project(pos(vs[i])); });
+    internal::parallel_for<ConcurrencyTag>(vs.size(), [&](std::size_t i) { projected[i] = field.project_onto_quadric(pos(vs[i])); });
     for(std::size_t i = 0; i < vs.size(); ++i)
       if(internal::is_finite_point_3(projected[i]))
         set_pos(vs[i], projected[i]);
@@ -933,7 +933,8 @@ private:
           internal::No_edge_tags no_tags;
           internal::No_split_observer no_observer;
           b = target(internal::split_triangle_edge_at(tm_, get(CGAL::vertex_point, tm_), edge(best_edge, tm_), mid, no_tags,
-                                                      no_observer, [](halfedge_descriptor, face_descriptor) {}),
+                                                      no_observer, [](halfedge_descriptor, face_descriptor) {})
+                       .first,
                      tm_);
           set_state(b, Front_state::COLLIDED);
         }
@@ -1275,7 +1276,7 @@ private:
     relax_mesh_region(tm_, patch, CGAL::parameters::number_of_relaxation_steps(2));
     for(face_descriptor f : patch)
       for(vertex_descriptor v : vertices_around_face(halfedge(f, tm_), tm_))
-        set_pos(v, field_.project(pos(v)));
+        set_pos(v, field_.project_onto_quadric(pos(v)));
     return true;
   }
 

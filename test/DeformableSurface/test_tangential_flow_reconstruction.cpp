@@ -250,7 +250,9 @@ TEST_CASE("a refinement level brings the mesh closer to the data and keeps it cl
   Mesh coarse, fine;
   DS::reconstruct_by_tangential_flow(pts, coarse, DS::parameters::target_edge_length(0.2));
   const auto status = DS::reconstruct_by_tangential_flow(
-    pts, fine, DS::parameters::target_edge_length(0.2, DS::parameters::number_of_refinement_levels(1u)));
+    pts, fine,
+    DS::parameters::target_edge_length(
+      0.2, DS::parameters::number_of_refinement_levels(1u, DS::parameters::refinement_mode(DS::Refinement_mode::GLOBAL))));
   CHECK(status.refinement_levels == 1);
   CHECK(fine.number_of_faces() > coarse.number_of_faces());
   const DS::Mesh_topology t = DS::mesh_topology(fine);

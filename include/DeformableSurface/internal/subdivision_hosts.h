@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -114,15 +115,18 @@ split_edge_at(Mesh& m, VPM vpm, typename boost::graph_traits<Mesh>::edge_descrip
 
 // Splits the edge `e` of a triangle mesh at `p` (as `split_edge_at()`) and triangulates the faces on
 // both sides from the new vertex; `on_diagonal(n, f)` is told of each new diagonal halfedge `n`
-// inserted in the face `f` (which the diagonal cuts in two: `face(n)` and `face(opposite(n))`). Returns the halfedge that points to the new vertex.
+// inserted in the face `f` (which the diagonal cuts in two: `face(n)` and `face(opposite(n))`).
+// Returns the two halves of `e`: the halfedge that points to the new vertex and the one that
+// leaves it along the old edge.
 template <class Mesh, class VPM, class Point, class EdgeTags, class SplitObserver, class DiagonalObserver>
-typename boost::graph_traits<Mesh>::halfedge_descriptor
+std::pair<typename boost::graph_traits<Mesh>::halfedge_descriptor, typename boost::graph_traits<Mesh>::halfedge_descriptor>
 split_triangle_edge_at(Mesh& m, VPM vpm, typename boost::graph_traits<Mesh>::edge_descriptor e, const Point& p,
                        EdgeTags& tags, SplitObserver& observer, const DiagonalObserver& on_diagonal)
 {
   namespace SI = CGAL::Subdivision_method_3::internal;
   const auto hv = split_edge_at(m, vpm, e, p, tags, observer);
-  for(auto g : {hv, opposite(next(hv, m), m)}) {
+  const auto other_half = next(hv, m); // before the diagonals change `next`
+  for(auto g : {hv, opposite(other_half, m)}) {
     if(is_border(g, m))
       continue;
     const auto f = face(g, m);
@@ -130,7 +134,7 @@ split_triangle_edge_at(Mesh& m, VPM vpm, typename boost::graph_traits<Mesh>::edg
     set_tag(tags, edge(n, m), false);
     on_diagonal(n, f);
   }
-  return hv;
+  return {hv, other_half};
 }
 
 // Splits every edge of `edges_` at `edge_points[i]`.
