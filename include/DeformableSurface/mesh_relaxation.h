@@ -123,7 +123,7 @@ double length_of(const Vector& v)
     \cgalParamNEnd
   \cgalNamedParamsEnd
 
-  \throws std::invalid_argument if `tm` is not a triangle mesh, a length is not positive, or
+  \throws std::invalid_argument if a face of the region, or next to it, is not a triangle, a length is not positive, or
   `minimum_edge_length` is not below half of `maximum_edge_length` (the mesh is unchanged).
 */
 template <class TriangleMesh, class FaceRange, class NamedParameters = parameters::Default_named_parameters>
@@ -150,8 +150,13 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
   internal::check_non_negative(min_len, where, "minimum_edge_length");
   if(!(min_len < 0.5 * max_len))
     internal::throw_invalid_argument(where, "parameter 'minimum_edge_length' must be below half of 'maximum_edge_length'");
-  if(!CGAL::is_triangle_mesh(tm))
-    internal::throw_invalid_argument(where, "the mesh is not a triangle mesh");
+  // the region and the faces next to it must be triangles (checking the whole mesh would cost
+  // more than relaxing a small region of a large one)
+  auto is_triangle = [&](halfedge_descriptor g) { return next(next(next(g, tm), tm), tm) == g; };
+  for(face_descriptor f : face_range)
+    for(halfedge_descriptor g : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+      if(!is_triangle(g) || (!is_border(opposite(g, tm), tm) && !is_triangle(opposite(g, tm))))
+        internal::throw_invalid_argument(where, "the mesh is not a triangle mesh (in the region or next to it)");
 
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_property_map(CGAL::vertex_point, tm));
   const auto fixed = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained), internal::No_vertex_tags());

@@ -979,7 +979,9 @@ private:
   {
     // the faces with a vertex within six rings of a are adjacent (the fronts that collide are
     // farther apart); the ring is gathered only when a face is near enough to matter
-    std::vector<vertex_descriptor> ring;
+    std::vector<vertex_descriptor> ring, one_ring;
+    for(vertex_descriptor x : vertices_around_target(halfedge(a, tm_), tm_))
+      one_ring.push_back(x);
     bool has_ring = false;
     const double reach = 0.5 * collision_;
     for(vertex_descriptor w : near) {
@@ -1003,6 +1005,11 @@ private:
         for(const Point_3& s : samples)
           d = (std::min)(d, len(s - pos(a)));
         if(d > reach)
+          continue;
+        bool touches_a = false; // the faces of a's one-ring are always near: skip them cheaply
+        for(vertex_descriptor x : vertices_around_face(halfedge(f, tm_), tm_))
+          touches_a = touches_a || x == a || std::find(one_ring.begin(), one_ring.end(), x) != one_ring.end();
+        if(touches_a)
           continue;
         if(!has_ring) {
           ring = mesh_ring(a, 6);
