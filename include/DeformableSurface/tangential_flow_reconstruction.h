@@ -42,7 +42,7 @@ namespace CGAL {
 namespace Deformable_surface {
 
 /*!
-  \ingroup PkgDeformableSurfaceRef
+  \ingroup PkgDeformableSurfaceModels
   What a tangential-flow reconstruction did: returned by `reconstruct_by_tangential_flow()` and
   `Tangential_flow_reconstruction_3::run()`, and kept up to date step by step.
 */
@@ -70,7 +70,7 @@ struct Tangential_flow_status
 };
 
 /*!
-  \ingroup PkgDeformableSurfaceRef
+  \ingroup PkgDeformableSurfaceModels
   The state of a boundary vertex of a tangential-flow front.
 */
 enum class Front_state : unsigned char
@@ -100,10 +100,10 @@ using Default_tangential_speed = Stopped_curvature_speed<Unit_field<typename Tan
 /// \endcond
 
 /*!
-  \ingroup PkgDeformableSurfaceRef
+  \ingroup PkgDeformableSurfaceModels
 
   The tangential flow of Duan, Yang and Qin, "2.5D active contour for surface reconstruction"
-  \cgalCite{duan2003tangential}: a triangle mesh grown over an unorganized point set (no normals
+  \cgalCite{duan2004active}: a triangle mesh grown over an unorganized point set (no normals
   needed) from seed triangles. Only the boundary of the mesh moves: each active boundary vertex
   goes along its tangential normal by the explicit step `C(t + dt) = C(t) + F n dt`, with the speed
   `F = (v + k) g` by default (`k` the tangential curvature, `v` a constant velocity, `g = 1`), and
@@ -1358,7 +1358,7 @@ private:
 };
 
 /*!
-  \ingroup PkgDeformableSurfaceRef
+  \ingroup PkgDeformableSurfaceModels
 
   Reconstructs the surface of the unorganized points `points` into the empty mesh `tm` by the
   tangential flow (the 2.5D active contour): `Tangential_flow_reconstruction_3` run to the end.
