@@ -50,3 +50,21 @@ TEST_CASE("topology of spheres, discs, annuli, tori and unions", "[mesh_topology
   CHECK(DS::mesh_topology(lonely).components == 1);
   CHECK(DS::mesh_topology(Mesh()).components == 0);
 }
+
+TEST_CASE("removed elements of a Surface_mesh that is not garbage-collected are not counted", "[mesh_topology]")
+{
+  Mesh m = ds_test::icosphere<Epick>(1);
+  const auto before = DS::mesh_topology(m);
+  // remove one face: a disc-topology hole, the removed face stays in the arrays until collect_garbage()
+  CGAL::Euler::remove_face(m.halfedge(*m.faces().begin()), m);
+  REQUIRE(m.has_garbage());
+  const auto t = DS::mesh_topology(m);
+  CHECK(t.faces == before.faces - 1);
+  CHECK(t.edges == before.edges);
+  CHECK(t.vertices == before.vertices);
+  CHECK(t.boundary_loops == 1);
+  CHECK(t.euler_characteristic == 1);
+  CHECK(t.genus == 0);
+  m.collect_garbage();
+  CHECK(DS::mesh_topology(m).euler_characteristic == 1);
+}

@@ -100,6 +100,39 @@ TEMPLATE_TEST_CASE("PCA normals of a dense sphere and cylinder are within 1 degr
   }
 }
 
+TEST_CASE("the quadric projection removes the plane's bias on a sphere and keeps planes exact", "[point_set_field_3]")
+{
+  const double R = 1.0;
+  const std::vector<Epick::Point_3> pts = ds_test::fibonacci_sphere<Epick>(6000, R);
+  const DS::Point_set_field_3<Epick> field(pts, DS::parameters::number_of_neighbors(10));
+  CGAL::Random rng(11);
+  double plane_error = 0, quadric_error = 0;
+  const int n = 200;
+  for(int i = 0; i < n; ++i) {
+    // a point off the sphere by up to 2% of the radius
+    const Epick::Vector_3 d(rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1));
+    const Epick::Point_3 q = CGAL::ORIGIN + (R * (1 + rng.get_double(-0.02, 0.02)) / std::sqrt(CGAL::to_double(d.squared_length()))) * d;
+    auto radial = [&](const Epick::Point_3& p) { return std::abs(std::sqrt(CGAL::to_double((p - CGAL::ORIGIN).squared_length())) - R); };
+    plane_error += radial(field.project(q)) / n;
+    quadric_error += radial(field.project_onto_quadric(q)) / n;
+  }
+  CHECK(plane_error > 1e-3);             // the centroid of the neighbours lies inside the sphere
+  CHECK(quadric_error < 0.05 * plane_error); // the jet follows the curvature
+  CHECK(quadric_error < 1e-4);
+
+  // on a plane both are exact; with fewer than 6 neighbours the quadric falls back to the plane
+  std::vector<Epick::Point_3> flat;
+  for(int i = 0; i < 30; ++i)
+    for(int j = 0; j < 30; ++j)
+      flat.emplace_back(0.1 * i + 0.01 * (j % 3), 0.1 * j, 0.5);
+  const DS::Point_set_field_3<Epick> plane_field(flat, DS::parameters::number_of_neighbors(8));
+  const Epick::Point_3 q(1.234, 1.5, 0.9);
+  CHECK(plane_field.project_onto_quadric(q).z() == Approx(0.5).margin(1e-9));
+  CHECK(plane_field.project_onto_quadric(q).x() == Approx(1.234).margin(1e-9));
+  const DS::Point_set_field_3<Epick> few(flat, DS::parameters::number_of_neighbors(4));
+  CHECK(few.project_onto_quadric(q) == few.project(q));
+}
+
 TEST_CASE("nearest neighbours match a brute-force search", "[point_set_field_3]")
 {
   using P = Epick::Point_3;
