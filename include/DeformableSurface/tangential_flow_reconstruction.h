@@ -224,7 +224,7 @@ public:
       \cgalParamNBegin{time_step}
         \cgalParamDescription{the explicit time step `dt`}
         \cgalParamType{`double`}
-        \cgalParamDefault{`0.3 L / v`: a straight front advances `0.3 L` per step}
+        \cgalParamDefault{`0.45 L / v`: a straight front advances `0.45 L` per step}
       \cgalParamNEnd
       \cgalParamNBegin{speed_function}
         \cgalParamDescription{the speed `F` of the fronts; it then replaces `velocity`}
@@ -300,7 +300,7 @@ public:
     internal::check_positive(collision_, where, "collision_distance");
     internal::check_positive(visited_, where, "visited_distance");
     internal::check_positive(velocity_, where, "velocity");
-    dt_ = choose_parameter(get_parameter(np, internal_np::time_step), 0.3 * L_ / velocity_);
+    dt_ = choose_parameter(get_parameter(np, internal_np::time_step), 0.45 * L_ / velocity_);
     internal::check_positive(dt_, where, "time_step");
     speed_ = make_speed(np, velocity_);
     seeds_at_once_ = choose_parameter(get_parameter(np, internal_np::number_of_seeds), std::size_t(1));

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -25,6 +27,7 @@ public:
   {
     cell_ = cell;
     entries_.clear();
+    cells_.clear();
     sorted_ = true;
   }
 
@@ -44,6 +47,16 @@ public:
   {
     if(!sorted_) {
       std::sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) { return a.key < b.key; });
+      // the range of each occupied cell: one hash look-up per cell visited by a query
+      cells_.clear();
+      cells_.reserve(entries_.size());
+      for(std::size_t i = 0; i < entries_.size();) {
+        std::size_t j = i;
+        while(j < entries_.size() && entries_[j].key == entries_[i].key)
+          ++j;
+        cells_.emplace(entries_[i].key, std::make_pair(i, j));
+        i = j;
+      }
       sorted_ = true;
     }
     const double x = CGAL::to_double(q.x()), y = CGAL::to_double(q.y()), z = CGAL::to_double(q.z());
@@ -51,10 +64,10 @@ public:
     for(std::int64_t i = coord(x - r); i <= coord(x + r); ++i)
       for(std::int64_t j = coord(y - r); j <= coord(y + r); ++j)
         for(std::int64_t k = coord(z - r); k <= coord(z + r); ++k) {
-          const std::uint64_t c = key(i, j, k);
-          auto it = std::lower_bound(entries_.begin(), entries_.end(), c,
-                                     [](const Entry& e, std::uint64_t v) { return e.key < v; });
-          for(; it != entries_.end() && it->key == c; ++it) {
+          const auto cell = cells_.find(key(i, j, k));
+          if(cell == cells_.end())
+            continue;
+          for(auto it = entries_.begin() + cell->second.first, end = entries_.begin() + cell->second.second; it != end; ++it) {
             const double dx = it->x - x, dy = it->y - y, dz = it->z - z;
             const double d2 = dx * dx + dy * dy + dz * dz;
             if(d2 <= r2)
@@ -79,6 +92,7 @@ private:
 
   double cell_ = 1;
   std::vector<Entry> entries_;
+  std::unordered_map<std::uint64_t, std::pair<std::size_t, std::size_t> > cells_;
   bool sorted_ = true;
 };
 
