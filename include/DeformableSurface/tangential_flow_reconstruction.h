@@ -224,7 +224,7 @@ public:
       \cgalParamNBegin{time_step}
         \cgalParamDescription{the explicit time step `dt`}
         \cgalParamType{`double`}
-        \cgalParamDefault{`0.45 L / v`: a straight front advances `0.45 L` per step}
+        \cgalParamDefault{`0.3 L / v`: a straight front advances `0.3 L` per step}
       \cgalParamNEnd
       \cgalParamNBegin{speed_function}
         \cgalParamDescription{the speed `F` of the fronts; it then replaces `velocity`}
@@ -300,7 +300,7 @@ public:
     internal::check_positive(collision_, where, "collision_distance");
     internal::check_positive(visited_, where, "visited_distance");
     internal::check_positive(velocity_, where, "velocity");
-    dt_ = choose_parameter(get_parameter(np, internal_np::time_step), 0.45 * L_ / velocity_);
+    dt_ = choose_parameter(get_parameter(np, internal_np::time_step), 0.3 * L_ / velocity_);
     internal::check_positive(dt_, where, "time_step");
     speed_ = make_speed(np, velocity_);
     seeds_at_once_ = choose_parameter(get_parameter(np, internal_np::number_of_seeds), std::size_t(1));
@@ -585,18 +585,21 @@ private:
   // the vertices within `hops` edges of a, sorted
   std::vector<vertex_descriptor> mesh_ring(vertex_descriptor a, int hops) const
   {
+    // breadth first, ring by ring; `seen` is kept sorted up to the current ring
     std::vector<vertex_descriptor> ring = {a}, seen = {a};
-    for(int i = 0; i < hops; ++i) {
+    for(int i = 0; i < hops && !ring.empty(); ++i) {
       std::vector<vertex_descriptor> next_ring;
       for(vertex_descriptor v : ring)
         for(vertex_descriptor w : vertices_around_target(halfedge(v, tm_), tm_))
-          if(std::find(seen.begin(), seen.end(), w) == seen.end()) {
-            seen.push_back(w);
+          if(!std::binary_search(seen.begin(), seen.end(), w))
             next_ring.push_back(w);
-          }
+      std::sort(next_ring.begin(), next_ring.end());
+      next_ring.erase(std::unique(next_ring.begin(), next_ring.end()), next_ring.end());
+      const std::size_t middle = seen.size();
+      seen.insert(seen.end(), next_ring.begin(), next_ring.end());
+      std::inplace_merge(seen.begin(), seen.begin() + middle, seen.end());
       ring.swap(next_ring);
     }
-    std::sort(seen.begin(), seen.end());
     return seen;
   }
 
@@ -863,12 +866,9 @@ private:
   // whether b can be welded to a: a boundary vertex of another part of the front, on the same sheet
   bool weldable(halfedge_descriptor ha, vertex_descriptor b, const Vector_3& na, double max_distance) const
   {
+    // the cheap tests first: this runs for every pair of nearby boundary vertices
     const vertex_descriptor a = target(ha, tm_);
-    if(b == a || !is_border_vertex(b) || halfedge(a, b, tm_).second)
-      return false;
-    // fronts that meet are far apart in the mesh: vertices a few edges apart are one front (or the
-    // two sides of a seam), and welding them would add a spurious handle
-    if(near_along_front(ha, b, 3) || near_in_mesh(a, b, 6))
+    if(b == a)
       return false;
     const Vector_3 ab = pos(b) - pos(a);
     const double d = len(ab);
@@ -877,12 +877,18 @@ private:
     // in a's tangent plane, and on a sheet facing the same way (or another component)
     if(d > 0 && std::abs(CGAL::to_double(na * ab)) > 0.5 * d)
       return false;
+    const halfedge_descriptor hb = border_in(b);
+    if(hb == boost::graph_traits<TriangleMesh>::null_halfedge() || halfedge(a, b, tm_).second)
+      return false;
     // the two fronts face each other: each lies ahead of the other's tangential normal (across
     // the seam of an earlier weld, the vertices turn their backs to each other)
-    const halfedge_descriptor hb = border_in(b);
     const Vector_3 ta = boundary_vertex_frame(ha, tm_).tangential_normal;
     const Vector_3 tb = boundary_vertex_frame(hb, tm_).tangential_normal;
-    return CGAL::to_double(ta * ab) >= 0 && CGAL::to_double(tb * ab) <= 0;
+    if(CGAL::to_double(ta * ab) < 0 || CGAL::to_double(tb * ab) > 0)
+      return false;
+    // fronts that meet are far apart in the mesh: vertices a few edges apart are one front (or the
+    // two sides of a seam), and welding them would add a spurious handle
+    return !near_along_front(ha, b, 3) && !near_in_mesh(a, b, 6);
   }
 
   void detect_collisions()
@@ -1343,7 +1349,7 @@ private:
   typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<unsigned char> >::type state_;
   double spacing_ = 0, L_ = 0, max_len_ = 0, min_len_ = 0, collision_ = 0, visited_ = 0, velocity_ = 0, dt_ = 0;
   double variance_threshold_ = 0;
-  std::size_t seeds_at_once_ = 1, max_iterations_ = 0, cursor_ = 0, post_stitch_budget_ = 100000;
+  std::size_t seeds_at_once_ = 1, max_iterations_ = 0, cursor_ = 0, post_stitch_budget_ = 2000;
   unsigned levels_ = 0;
   Refinement_mode mode_ = Refinement_mode::AUTOMATIC;
   std::mt19937 rng_;
