@@ -1,14 +1,45 @@
 #!/usr/bin/env bash
 # Builds and runs every benchmark: each prints one table side by side with its peers and writes it
-# as CSV under build/bench/.
+# as CSV under build/bench/. bench_reconstruction's table also holds Open3D's reconstructions of
+# the same clouds (scripts/bench_open3d.py; Debian's python3-open3d, installed here if missing).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 DS_CMAKE_ARGS="${DS_CMAKE_ARGS:-} -DDS_BUILD_BENCHMARKS=ON" bash "$root/scripts/setup.sh"
-mkdir -p "$root/build/bench"
+out="$root/build/bench"
+mkdir -p "$out"
 for b in "$root"/build/bin/bench_*; do
   [ -x "$b" ] || continue
   name=$(basename "$b")
+  [ "$name" = bench_reconstruction ] && continue # below, with its Open3D peers
   echo "== $name" >&2
-  "$b" --csv "$root/build/bench/$name.csv"
+  "$b" --csv "$out/$name.csv"
 done
-echo "bench: tables in $root/build/bench" >&2
+
+recon="$root/build/bin/bench_reconstruction"
+if [ -x "$recon" ]; then
+  echo "== bench_reconstruction" >&2
+  has_open3d() { /usr/bin/python3 -c "import open3d" >/dev/null 2>&1; }
+  if ! has_open3d; then
+    # only the benchmark needs Open3D, so setup.sh does not install it
+    sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    echo "bench: installing python3-open3d" >&2
+    { $sudo apt-get update -qq &&
+      DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends python3-open3d >/dev/null; } ||
+      true
+  fi
+  peers=()
+  if has_open3d; then
+    rm -rf "$out/clouds" "$out/open3d"
+    "$recon" --export-clouds "$out/clouds"
+    if /usr/bin/python3 "$root/scripts/bench_open3d.py" "$out/clouds" "$out/open3d"; then
+      peers=(--peer-meshes "$out/open3d")
+    else
+      echo "bench: bench_open3d.py failed: the Open3D rows of bench_reconstruction are skipped" >&2
+    fi
+  else
+    echo "bench: Open3D is not available (python3-open3d): its rows of bench_reconstruction are skipped" >&2
+  fi
+  "$recon" --csv "$out/bench_reconstruction.csv" "${peers[@]}"
+fi
+echo "bench: tables in $out" >&2

@@ -1,3 +1,4 @@
 # Side-by-side comparisons with CGAL's (and other) peers; each prints one table and writes it as CSV.
 ds_add_program(bench_point_set_field)
 ds_add_program(bench_subdivision)
+ds_add_program(bench_reconstruction)

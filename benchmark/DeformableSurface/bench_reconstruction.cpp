@@ -1,0 +1,628 @@
+// Surface reconstruction from point clouds: the package's tangential flow
+// (DS::reconstruct_by_tangential_flow, sequential and parallel) against CGAL's advancing front,
+// scale-space and Poisson reconstructions, plus any peer meshes found on disk (Open3D's, written by
+// scripts/bench_open3d.py), on the same clouds, with the same figures, in one table.
+//
+//   bench_reconstruction [--clouds a,b,...] [--samples N] [--time-limit S] [--csv FILE]
+//                        [--export-clouds DIR] [--peer-meshes DIR] [--write-meshes DIR]
+//
+// Clouds, generated deterministically (std::mt19937, fixed seeds):
+//   kitten       CGAL's points_3/kitten.xyz, 5210 points (its normals are ignored). No true surface
+//                is known: the "true surface" figures use the points themselves.
+//   bunny        35947 points uniform by area on meshes/bunny00.off, which is the true surface.
+//   bunny_noisy  the same points plus Gaussian noise of standard deviation 0.2% of the bounding-box
+//                diagonal on each coordinate independently (the displacement has an RMS length of
+//                0.35% and a mean distance to the surface of about 0.16% of the diagonal).
+//   tori8        eight disjoint tori of different radii and orientations on a 2x2x2 grid, 4750
+//                points uniform by area on each (38000); the true surface is analytic.
+//
+// Methods; the seconds and the memory are those from the points to the method's own output, a
+// CGAL::Surface_mesh or a soup of triangles; a soup then goes through repair_polygon_soup +
+// orient_polygon_soup + polygon_soup_to_polygon_mesh, timed apart (soup_to_mesh_seconds= in the
+// notes):
+//   ds_tangential_flow_seq/_par  DS::reconstruct_by_tangential_flow, default parameters; a visitor
+//                                stops a run at --time-limit (the notes say so)
+//   cgal_advancing_front         CGAL::advancing_front_surface_reconstruction, default parameters
+//   cgal_scale_space             Scale_space_surface_reconstruction_3 as the manual's
+//                                scale_space_manifold.cpp: 4 iterations of Weighted_PCA_smoother(10,
+//                                200) (the scale from 10 neighbours on average, estimated on 200
+//                                samples), then Alpha_shape_mesher at that scale with
+//                                force_manifold; the mesh is at the smoothed scale (the smoother
+//                                runs in parallel with TBB). The manual's default scale_space.cpp
+//                                is not manifold: its soup, cut at the non-manifold edges, falls
+//                                apart (13558 components on the bunny).
+//   cgal_poisson                 CGAL::poisson_surface_reconstruction_delaunay with the manual's
+//                                defaults; its time includes the normals it needs:
+//                                jet_estimate_normals (24 neighbours) + mst_orient_normals (24),
+//                                points left unoriented are dropped (as the manual's tutorial does),
+//                                and the average spacing (6 neighbours)
+//   any other name               DIR/<cloud>_<name>.ply|.off of --peer-meshes; its seconds and
+//                                memory come from DIR/<cloud>_<name>.summary (key=value lines)
+//
+// Figures: seconds; peak resident growth during the run (MiB, heap trimmed before); vertices,
+// faces, components, boundary loops, Euler characteristic, genus (closed meshes only); distances
+// in % of the cloud's bounding-box diagonal: from the points to the mesh (AABB tree) and from N
+// points sampled uniformly on the mesh to the points (kd-tree), mean and max; mean distance from
+// the mesh samples to the true surface and from N samples of the true surface to the mesh; the
+// share of triangles whose smallest angle is below 20 degrees; what the soup repair did (polygons
+// removed, non-manifold edges cut, vertices duplicated).
+#include "../../examples/DeformableSurface/example_support.h"
+#include "bench_support.h"
+
+#include <DeformableSurface/mesh_topology.h>
+#include <DeformableSurface/point_set_field_3.h>
+#include <DeformableSurface/tangential_flow_reconstruction.h>
+
+#include <CGAL/Advancing_front_surface_reconstruction.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Random.h>
+#include <CGAL/Scale_space_surface_reconstruction_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/bounding_box.h>
+#include <CGAL/compute_average_spacing.h>
+#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/mst_orient_normals.h>
+#include <CGAL/poisson_surface_reconstruction.h>
+#include <CGAL/property_map.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace DS = CGAL::Deformable_surface;
+namespace PMP = CGAL::Polygon_mesh_processing;
+namespace fs = std::filesystem;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Vector = K::Vector_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+using Polygon = std::vector<std::size_t>;
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double pi = 3.14159265358979323846;
+
+// --- clouds -----------------------------------------------------------------------------------
+
+struct Cloud
+{
+  std::string name;
+  std::string truth;                                   // what the true surface is
+  std::vector<Point> points;
+  double diagonal = 0;                                 // of the points' bounding box
+  std::function<double(const Point&)> true_distance;   // empty: no true surface known
+  std::vector<Point> true_samples;                     // uniform on the true surface
+};
+
+double bbox_diagonal(const std::vector<Point>& points)
+{
+  const K::Iso_cuboid_3 box = CGAL::bounding_box(points.begin(), points.end());
+  return std::sqrt(CGAL::squared_distance(box.min(), box.max()));
+}
+
+// A torus of major radius R and minor radius r around the axis e3 through c.
+struct Torus
+{
+  Point c;
+  Vector e1, e2, e3;
+  double R, r;
+
+  double area() const { return 4 * pi * pi * R * r; }
+  Point at(double u, double v) const
+  {
+    return c + ((R + r * std::cos(v)) * (std::cos(u) * e1 + std::sin(u) * e2) + r * std::sin(v) * e3);
+  }
+  double distance(const Point& p) const
+  {
+    const Vector q = p - c;
+    const double x = q * e1, y = q * e2, z = q * e3;
+    return std::abs(std::hypot(std::hypot(x, y) - R, z) - r);
+  }
+  // uniform by area: u uniform, v with density proportional to R + r cos v (rejection)
+  Point sample(std::mt19937& rng) const
+  {
+    std::uniform_real_distribution<double> angle(0, 2 * pi), unit(0, 1);
+    const double u = angle(rng);
+    for(;;) {
+      const double v = angle(rng);
+      if(unit(rng) * (R + r) <= R + r * std::cos(v))
+        return at(u, v);
+    }
+  }
+};
+
+std::vector<Torus> make_tori(std::mt19937& rng)
+{
+  // R + r <= 1.35 and centres 3.2 apart: at least 0.5 between two tori (10 sample spacings).
+  const double R[8] = {1.00, 0.90, 0.80, 0.70, 0.60, 0.95, 0.75, 0.65};
+  const double r[8] = {0.35, 0.20, 0.30, 0.15, 0.25, 0.30, 0.20, 0.25};
+  std::normal_distribution<double> gauss(0, 1);
+  std::vector<Torus> tori;
+  for(int i = 0; i < 8; ++i) {
+    Vector axis(gauss(rng), gauss(rng), gauss(rng));
+    axis = axis / std::sqrt(axis.squared_length());
+    Vector e1 = CGAL::cross_product(axis, std::abs(axis.x()) < 0.9 ? Vector(1, 0, 0) : Vector(0, 1, 0));
+    e1 = e1 / std::sqrt(e1.squared_length());
+    const Point c(3.2 * (i & 1), 3.2 * ((i >> 1) & 1), 3.2 * ((i >> 2) & 1));
+    tori.push_back({c, e1, CGAL::cross_product(axis, e1), axis, R[i], r[i]});
+  }
+  return tori;
+}
+
+Cloud make_kitten(const std::string& path)
+{
+  Cloud cloud;
+  cloud.name = "kitten";
+  cloud.truth = "none known: the points";
+  std::ifstream in(path);
+  std::string line;
+  while(std::getline(in, line)) {
+    std::istringstream is(line);
+    double x, y, z;  // the normals that follow are ignored
+    if(is >> x >> y >> z)
+      cloud.points.emplace_back(x, y, z);
+  }
+  if(cloud.points.empty())
+    throw std::runtime_error("cannot read the points of '" + path + "'");
+  cloud.diagonal = bbox_diagonal(cloud.points);
+  return cloud;
+}
+
+// bunny (noise = 0) and bunny_noisy (noise = 0.002 of the diagonal per coordinate).
+Cloud make_bunny(const std::string& path, const std::string& name, double noise, std::size_t samples)
+{
+  auto truth = std::make_shared<Mesh>();
+  if(!CGAL::IO::read_polygon_mesh(path, *truth) || truth->is_empty())
+    throw std::runtime_error("cannot read the mesh '" + path + "'");
+  Cloud cloud;
+  cloud.name = name;
+  cloud.truth = "bunny00.off";
+  cloud.points = ds_bench::sample_uniformly(*truth, 35947, 1);
+  cloud.diagonal = bbox_diagonal(cloud.points);
+  if(noise > 0) {
+    std::mt19937 rng(2);
+    std::normal_distribution<double> gauss(0, noise * cloud.diagonal);
+    for(Point& p : cloud.points)
+      p = Point(p.x() + gauss(rng), p.y() + gauss(rng), p.z() + gauss(rng));
+  }
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh> > >;
+  auto tree = std::make_shared<Tree>(faces(*truth).first, faces(*truth).second, *truth);
+  tree->accelerate_distance_queries();
+  cloud.true_distance = [truth, tree](const Point& p) { return std::sqrt(tree->squared_distance(p)); };
+  cloud.true_samples = ds_bench::sample_uniformly(*truth, samples, 5);
+  return cloud;
+}
+
+Cloud make_tori8(std::size_t samples)
+{
+  std::mt19937 rng(3);
+  const auto tori = std::make_shared<std::vector<Torus> >(make_tori(rng));
+  Cloud cloud;
+  cloud.name = "tori8";
+  cloud.truth = "8 analytic tori";
+  for(const Torus& t : *tori)
+    for(int i = 0; i < 4750; ++i)
+      cloud.points.push_back(t.sample(rng));
+  cloud.diagonal = bbox_diagonal(cloud.points);
+  cloud.true_distance = [tori](const Point& p) {
+    double d = std::numeric_limits<double>::infinity();
+    for(const Torus& t : *tori)
+      d = (std::min)(d, t.distance(p));
+    return d;
+  };
+  std::vector<double> areas;
+  for(const Torus& t : *tori)
+    areas.push_back(t.area());
+  std::discrete_distribution<std::size_t> which(areas.begin(), areas.end());
+  std::mt19937 rng_truth(5);
+  for(std::size_t i = 0; i < samples; ++i)
+    cloud.true_samples.push_back((*tori)[which(rng_truth)].sample(rng_truth));
+  return cloud;
+}
+
+// --- polygon soups ----------------------------------------------------------------------------
+
+// What turning a soup into a mesh had to do.
+struct Soup_repair
+{
+  std::size_t removed_polygons = 0;      // degenerate or duplicated (repair_polygon_soup)
+  std::size_t nonmanifold_edges = 0;     // edges of more than two polygons, cut by orient_polygon_soup
+  std::size_t duplicated_vertices = 0;   // vertices split by orient_polygon_soup (non-manifold)
+  double seconds = 0;                    // of the whole conversion
+};
+
+// Counts the distinct non-manifold edges and the duplicated vertices of orient_polygon_soup.
+struct Counting_orientation_visitor : PMP::Default_orientation_visitor
+{
+  std::set<std::pair<std::size_t, std::size_t> >* edges = nullptr;
+  std::size_t* duplicated = nullptr;
+  void non_manifold_edge(std::size_t a, std::size_t b, std::size_t)
+  {
+    if(edges)
+      edges->insert(std::minmax(a, b));
+  }
+  void duplicated_vertex(std::size_t, std::size_t)
+  {
+    if(duplicated)
+      ++*duplicated;
+  }
+};
+
+Soup_repair soup_to_mesh(std::vector<Point> points, std::vector<Polygon> polygons, Mesh& mesh)
+{
+  Soup_repair r;
+  const double t0 = ds_bench::now_seconds();
+  const std::size_t n = polygons.size();
+  PMP::repair_polygon_soup(points, polygons);
+  r.removed_polygons = n - polygons.size();
+  std::set<std::pair<std::size_t, std::size_t> > edges;
+  Counting_orientation_visitor visitor;
+  visitor.edges = &edges;
+  visitor.duplicated = &r.duplicated_vertices;
+  PMP::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor));
+  r.nonmanifold_edges = edges.size();
+  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+    throw std::runtime_error("the repaired soup is still not a polygon mesh");
+  mesh.clear();
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  r.seconds = ds_bench::now_seconds() - t0;
+  return r;
+}
+
+// --- methods ----------------------------------------------------------------------------------
+
+struct Reconstruction
+{
+  std::string method;
+  Mesh mesh;
+  std::vector<Point> soup_points;    // a soup output, turned into `mesh` after the timing
+  std::vector<Polygon> soup_polygons;
+  double seconds = nan;
+  double mib = nan;                  // peak resident growth
+  std::optional<Soup_repair> repair; // for soups
+  std::string notes;                 // no commas (CSV)
+  bool failed = false;
+};
+
+// Marks `r` failed with the message of `e` (commas become semicolons: the notes go to a CSV).
+void fail(Reconstruction& r, const std::exception& e)
+{
+  r.failed = true;
+  r.mesh.clear(); // what was left is no result
+  r.notes = std::string("failed: ") + e.what();
+  for(char& c : r.notes)
+    c = c == ',' ? ';' : c;
+}
+
+// Runs `run(r)` and fills in the time and the peak memory it added, then turns a soup output into
+// `r.mesh`; an exception becomes a note.
+template <class Run>
+Reconstruction measure(const std::string& method, const Run& run)
+{
+  Reconstruction r;
+  r.method = method;
+  // CGAL's default random (spatial sorts, ...) as at start, so that a result does not depend on
+  // the methods run before it
+  CGAL::get_default_random() = CGAL::Random(0);
+  ds_bench::release_free_memory();
+  const bool peak_ok = ds_bench::reset_peak_resident();
+  const double m0 = ds_bench::resident_mib();
+  const double t0 = ds_bench::now_seconds();
+  try {
+    run(r);
+  } catch(const std::exception& e) {
+    fail(r, e);
+  }
+  r.seconds = ds_bench::now_seconds() - t0;
+  if(peak_ok)
+    r.mib = ds_bench::peak_resident_mib() - m0;
+  if(!r.failed && !r.soup_polygons.empty()) {
+    try {
+      r.repair = soup_to_mesh(std::move(r.soup_points), std::move(r.soup_polygons), r.mesh);
+      r.notes += std::string(r.notes.empty() ? "" : " ") + "soup_to_mesh_seconds=" + ds_bench::fixed(r.repair->seconds, 3);
+    } catch(const std::exception& e) {
+      fail(r, e);
+    }
+  }
+  return r;
+}
+
+// The package, default parameters, stopped by its visitor after `time_limit` seconds; returns its
+// status as a note.
+std::string run_tangential_flow(const std::vector<Point>& points, Mesh& mesh, bool parallel, double time_limit)
+{
+  const double t0 = ds_bench::now_seconds();
+  const auto in_time = [t0, time_limit](const DS::Step_report&) { return ds_bench::now_seconds() - t0 < time_limit; };
+  const auto np = CGAL::parameters::visitor(in_time);
+  const DS::Tangential_flow_status s = parallel
+                                         ? DS::reconstruct_by_tangential_flow<CGAL::Parallel_tag>(points, mesh, np)
+                                         : DS::reconstruct_by_tangential_flow<CGAL::Sequential_tag>(points, mesh, np);
+  std::ostringstream os;
+  os << "iterations=" << s.iterations << " seeds=" << s.seeds << " unvisited=" << s.unvisited_points
+     << " converged=" << (s.converged ? "yes" : "no");
+  if(s.cancelled)
+    os << " cancelled_at_time_limit";
+  return os.str();
+}
+
+void run_advancing_front(const std::vector<Point>& points, Reconstruction& r)
+{
+  std::vector<std::array<std::size_t, 3> > facets;
+  CGAL::advancing_front_surface_reconstruction(points.begin(), points.end(), std::back_inserter(facets));
+  r.soup_points = points;
+  for(const auto& f : facets)
+    r.soup_polygons.push_back({f[0], f[1], f[2]});
+}
+
+void run_scale_space(const std::vector<Point>& points, Reconstruction& r)
+{
+  using Reconstruction_3 = CGAL::Scale_space_surface_reconstruction_3<K>;
+  Reconstruction_3 ss(points.begin(), points.end());
+  // as the manual's scale_space_manifold.cpp: the scale from 10 neighbours on average (estimated on
+  // 200 samples), 4 smoothing iterations, a manifold alpha-shape surface at that scale
+  Reconstruction_3::Weighted_PCA_smoother smoother(10, 200);
+  ss.increase_scale(4, smoother);
+  ss.reconstruct_surface(Reconstruction_3::Alpha_shape_mesher(smoother.squared_radius(), false, true));
+  r.soup_points.assign(ss.points_begin(), ss.points_end());
+  for(auto it = ss.facets_begin(); it != ss.facets_end(); ++it)
+    r.soup_polygons.push_back({(*it)[0], (*it)[1], (*it)[2]});
+  r.notes = "scale_radius=" + ds_bench::fixed(std::sqrt(smoother.squared_radius()), 5);
+}
+
+void run_poisson(const std::vector<Point>& points, Reconstruction& r)
+{
+  using Point_with_normal = std::pair<Point, Vector>;
+  using Point_map = CGAL::First_of_pair_property_map<Point_with_normal>;
+  using Normal_map = CGAL::Second_of_pair_property_map<Point_with_normal>;
+  std::vector<Point_with_normal> pn;
+  pn.reserve(points.size());
+  for(const Point& p : points)
+    pn.emplace_back(p, CGAL::NULL_VECTOR);
+  const auto np = CGAL::parameters::point_map(Point_map()).normal_map(Normal_map());
+  CGAL::jet_estimate_normals<CGAL::Sequential_tag>(pn, 24, np);
+  const auto first_unoriented = CGAL::mst_orient_normals(pn, 24, np);
+  const std::size_t unoriented = std::size_t(pn.end() - first_unoriented);
+  pn.erase(first_unoriented, pn.end());
+  const double spacing = CGAL::compute_average_spacing<CGAL::Sequential_tag>(pn, 6, CGAL::parameters::point_map(Point_map()));
+  if(!CGAL::poisson_surface_reconstruction_delaunay(pn.begin(), pn.end(), Point_map(), Normal_map(), r.mesh, spacing))
+    throw std::runtime_error("poisson_surface_reconstruction_delaunay returned false");
+  r.notes = "unoriented_points_dropped=" + std::to_string(unoriented);
+}
+
+// DIR/<cloud>_<method>.ply|.off by cloud name, for the names of `known`; the longest name wins
+// (bunny_noisy_x belongs to bunny_noisy, not to bunny).
+std::map<std::string, std::vector<fs::path> > find_peer_meshes(const std::string& dir, const std::vector<std::string>& known)
+{
+  std::map<std::string, std::vector<fs::path> > found;
+  if(!fs::is_directory(dir))
+    throw std::runtime_error("--peer-meshes: '" + dir + "' is not a directory");
+  std::vector<fs::path> files;
+  for(const auto& entry : fs::directory_iterator(dir))
+    files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for(const fs::path& f : files) {
+    const std::string ext = ds_example::extension(f.string()), stem = f.stem().string();
+    if(ext != "ply" && ext != "off")
+      continue;
+    const std::string* best = nullptr;
+    for(const std::string& name : known)
+      if(stem.size() > name.size() + 1 && stem.compare(0, name.size() + 1, name + "_") == 0 &&
+         (!best || name.size() > best->size()))
+        best = &name;
+    if(best)
+      found[*best].push_back(f);
+  }
+  return found;
+}
+
+// A mesh written by a peer: its seconds and memory from <stem>.summary, if there.
+Reconstruction load_peer_mesh(const fs::path& file, const std::string& method)
+{
+  Reconstruction r;
+  r.method = method;
+  std::ifstream summary(fs::path(file).replace_extension(".summary"));
+  std::string line;
+  while(std::getline(summary, line)) {
+    const auto eq = line.find('=');
+    if(eq == std::string::npos)
+      continue;
+    const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+    if(key == "seconds")
+      r.seconds = std::stod(value);
+    else if(key == "memory_mib")
+      r.mib = std::stod(value);
+    else if(key == "notes")
+      r.notes = value;
+  }
+  std::vector<Point> points;
+  std::vector<Polygon> polygons;
+  try {
+    if(!CGAL::IO::read_polygon_soup(file.string(), points, polygons))
+      throw std::runtime_error("cannot read '" + file.string() + "'");
+    r.repair = soup_to_mesh(std::move(points), std::move(polygons), r.mesh);
+  } catch(const std::exception& e) {
+    fail(r, e);
+  }
+  return r;
+}
+
+// --- figures ----------------------------------------------------------------------------------
+
+std::string cell(double v, int digits = -1)
+{
+  if(!std::isfinite(v))
+    return "-";
+  if(digits < 0) {
+    std::ostringstream os;
+    os << std::setprecision(4) << v;
+    return os.str();
+  }
+  return ds_bench::fixed(v, digits);
+}
+
+template <class Field>
+void add_row(ds_bench::Table& table, const Cloud& cloud, const Field& field, const Reconstruction& r, std::size_t samples)
+{
+  const DS::Mesh_topology t = DS::mesh_topology(r.mesh);
+  const double to_pct = 100.0 / cloud.diagonal;
+  ds_bench::Distance_stats p2m, m2p, m2t, t2m;
+  double small = nan;
+  if(r.mesh.number_of_faces() > 0) {
+    const std::vector<Point> on_mesh = ds_bench::sample_uniformly(r.mesh, samples, 4);
+    p2m = ds_bench::distances_to_mesh(cloud.points, r.mesh);
+    m2p = ds_bench::distances_to_points(on_mesh, field);
+    m2t = cloud.true_distance ? ds_bench::distance_stats(on_mesh, cloud.true_distance) : m2p;
+    t2m = cloud.true_samples.empty() ? p2m : ds_bench::distances_to_mesh(cloud.true_samples, r.mesh);
+    small = ds_bench::fraction_of_small_angles(r.mesh, 20.0);
+  }
+  const bool has_faces = t.faces > 0;
+  table.add(cloud.name, r.method, cell(r.seconds, 3), cell(r.mib, 1), t.vertices, t.faces, t.components, t.boundary_loops,
+            t.euler_characteristic, has_faces && t.is_closed() ? std::to_string(t.genus) : std::string("-"),
+            cell(p2m.mean * to_pct, 4), cell(p2m.max * to_pct, 4), cell(m2p.mean * to_pct, 4), cell(m2p.max * to_pct, 4),
+            cell(m2t.mean * to_pct, 4), cell(t2m.mean * to_pct, 4), cell(100 * small, 2),
+            r.repair ? std::to_string(r.repair->removed_polygons) : std::string("-"),
+            r.repair ? std::to_string(r.repair->nonmanifold_edges) : std::string("-"),
+            r.repair ? std::to_string(r.repair->duplicated_vertices) : std::string("-"), r.notes.empty() ? "-" : r.notes);
+}
+
+std::vector<std::string> split(const std::string& s, char sep)
+{
+  std::vector<std::string> parts;
+  std::istringstream is(s);
+  std::string part;
+  while(std::getline(is, part, sep))
+    if(!part.empty())
+      parts.push_back(part);
+  return parts;
+}
+
+void write_xyz(const std::string& path, const std::vector<Point>& points)
+{
+  std::ofstream out(path);
+  out << std::setprecision(17);
+  for(const Point& p : points)
+    out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  if(!out)
+    throw std::runtime_error("cannot write '" + path + "'");
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const std::string all_clouds = "kitten,bunny,bunny_noisy,tori8";
+  ds_example::Command_line cl(
+    "bench_reconstruction", "[options]",
+    {{"clouds", "LIST", "comma-separated clouds among " + all_clouds, all_clouds},
+     {"samples", "N", "points sampled on each mesh and on the true surface", "50000"},
+     {"time-limit", "S", "seconds after which the package's visitor stops a run", "300"},
+     {"csv", "FILE", "write the table as CSV", ""},
+     {"export-clouds", "DIR", "write each cloud as DIR/<cloud>.xyz (precision 17) and exit", ""},
+     {"peer-meshes", "DIR", "also evaluate DIR/<cloud>_<method>.ply|.off (seconds from .summary)", ""},
+     {"write-meshes", "DIR", "write each reconstruction as DIR/<cloud>_<method>.off", ""}});
+  try {
+    if(!cl.parse(argc, argv))
+      return EXIT_SUCCESS;
+    if(cl.number_of_positionals() > 0)
+      throw std::invalid_argument("unexpected argument '" + cl.positional(0, "") + "' (see --help)");
+    const std::size_t samples = cl.get_as<std::size_t>("samples");
+    if(samples == 0)
+      throw std::invalid_argument("--samples must be positive");
+    const double time_limit = cl.get_as<double>("time-limit");
+    if(!(time_limit > 0))
+      throw std::invalid_argument("--time-limit must be positive");
+
+    std::vector<Cloud> clouds;
+    for(const std::string& name : split(cl.get("clouds"), ',')) {
+      if(name != "kitten" && name != "bunny" && name != "bunny_noisy" && name != "tori8")
+        throw std::invalid_argument("unknown cloud '" + name + "' (known: " + all_clouds + ")");
+      std::cerr << "cloud " << name << "\n";
+      if(name == "kitten")
+        clouds.push_back(make_kitten(ds_example::default_data("points_3/kitten.xyz")));
+      else if(name == "bunny" || name == "bunny_noisy")
+        clouds.push_back(make_bunny(ds_example::default_data("meshes/bunny00.off"), name, name == "bunny" ? 0.0 : 0.002, samples));
+      else
+        clouds.push_back(make_tori8(samples));
+    }
+
+    if(!cl.get("export-clouds").empty()) {
+      fs::create_directories(cl.get("export-clouds"));
+      for(const Cloud& c : clouds) {
+        const std::string path = cl.get("export-clouds") + "/" + c.name + ".xyz";
+        write_xyz(path, c.points);
+        std::cerr << "wrote " << path << "\n";
+      }
+      return EXIT_SUCCESS;
+    }
+    const auto peers = cl.get("peer-meshes").empty() ? std::map<std::string, std::vector<fs::path> >()
+                                                     : find_peer_meshes(cl.get("peer-meshes"), split(all_clouds, ','));
+    if(!cl.get("write-meshes").empty())
+      fs::create_directories(cl.get("write-meshes"));
+
+    ds_bench::Table table({"cloud", "method", "seconds", "peak_mib", "vertices", "faces", "components",
+                           "boundary_loops", "euler", "genus", "pts_to_mesh_mean_pct", "pts_to_mesh_max_pct",
+                           "mesh_to_pts_mean_pct", "mesh_to_pts_max_pct", "mesh_to_true_mean_pct",
+                           "true_to_mesh_mean_pct", "min_angle_below_20_pct", "soup_removed_polygons",
+                           "soup_nonmanifold_edges", "soup_duplicated_vertices", "notes"});
+    ds_bench::Table cloud_table({"cloud", "points", "bbox_diagonal", "true_surface", "points_to_true_mean_pct"});
+    for(const Cloud& cloud : clouds) {
+      const DS::Point_set_field_3<K> field(cloud.points);
+      cloud_table.add(cloud.name, cloud.points.size(), cloud.diagonal, cloud.truth,
+                      cloud.true_distance
+                        ? cell(100 * ds_bench::distance_stats(cloud.points, cloud.true_distance).mean / cloud.diagonal, 4)
+                        : std::string("-"));
+      std::vector<Reconstruction> results;
+      const std::vector<Point>& pts = cloud.points;
+      for(bool parallel : {false, true})
+        results.push_back(measure(parallel ? "ds_tangential_flow_par" : "ds_tangential_flow_seq", [&](Reconstruction& r) {
+          r.notes = run_tangential_flow(pts, r.mesh, parallel, time_limit);
+        }));
+      results.push_back(measure("cgal_advancing_front", [&](Reconstruction& r) { run_advancing_front(pts, r); }));
+      results.push_back(measure("cgal_scale_space", [&](Reconstruction& r) { run_scale_space(pts, r); }));
+      results.push_back(measure("cgal_poisson", [&](Reconstruction& r) { run_poisson(pts, r); }));
+      const auto it = peers.find(cloud.name);
+      if(it != peers.end())
+        for(const fs::path& f : it->second)
+          results.push_back(load_peer_mesh(f, f.stem().string().substr(cloud.name.size() + 1)));
+      for(const Reconstruction& r : results) {
+        std::cerr << "  " << cloud.name << " " << r.method << ": " << cell(r.seconds, 3) << " s, "
+                  << r.mesh.number_of_faces() << " faces" << (r.failed ? " (" + r.notes + ")" : "") << "\n";
+        add_row(table, cloud, field, r, samples);
+        if(!cl.get("write-meshes").empty() && !r.failed)
+          CGAL::IO::write_polygon_mesh(cl.get("write-meshes") + "/" + cloud.name + "_" + r.method + ".off", r.mesh,
+                                       CGAL::parameters::stream_precision(17));
+      }
+    }
+    cloud_table.print(std::cout, "clouds (distances in % of the bounding-box diagonal)");
+    table.print(std::cout, "surface reconstruction from points: seconds and peak_mib (peak resident growth) from the "
+                           "points to the method's output (mesh or soup; soup_to_mesh apart), distances in % of the "
+                           "cloud's bounding-box diagonal (" +
+                             std::to_string(samples) + " samples per mesh and true surface; kitten's true surface = "
+                             "its points), genus of closed meshes only");
+    if(!cl.get("csv").empty()) {
+      if(!table.write_csv(cl.get("csv")))
+        throw std::runtime_error("cannot write '" + cl.get("csv") + "'");
+      std::cerr << "wrote " << cl.get("csv") << "\n";
+    }
+    return EXIT_SUCCESS;
+  } catch(const std::exception& e) {
+    std::cerr << "bench_reconstruction: " << e.what() << "\n";
+    return EXIT_FAILURE;
+  }
+}
