@@ -138,11 +138,7 @@ int main(int argc, char** argv)
     title << "tangent planes of " << points.size() << " points, " << k << " points per plane (CGAL k = " << k - 1
           << "), memory = resident growth while the result is held";
     table.print(std::cout, title.str());
-    if(!cl.get("csv").empty()) {
-      if(!table.write_csv(cl.get("csv")))
-        throw std::runtime_error("cannot write '" + cl.get("csv") + "'");
-      std::cerr << "wrote " << cl.get("csv") << "\n";
-    }
+    table.write_csv_if_asked(cl.get("csv"));
     return EXIT_SUCCESS;
   } catch(const std::exception& e) {
     std::cerr << "bench_point_set_field: " << e.what() << "\n";

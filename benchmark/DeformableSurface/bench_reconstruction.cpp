@@ -615,11 +615,7 @@ int main(int argc, char** argv)
                            "cloud's bounding-box diagonal (" +
                              std::to_string(samples) + " samples per mesh and true surface; kitten's true surface = "
                              "its points), genus of closed meshes only");
-    if(!cl.get("csv").empty()) {
-      if(!table.write_csv(cl.get("csv")))
-        throw std::runtime_error("cannot write '" + cl.get("csv") + "'");
-      std::cerr << "wrote " << cl.get("csv") << "\n";
-    }
+    table.write_csv_if_asked(cl.get("csv"));
     return EXIT_SUCCESS;
   } catch(const std::exception& e) {
     std::cerr << "bench_reconstruction: " << e.what() << "\n";

@@ -111,8 +111,7 @@ int main(int argc, char** argv)
     table.add("CGAL::CatmullClark_subdivision", levels, t_cgal_cc, 1.0, cgal_cc.number_of_faces(), 0.0, "-");
     table.print(std::cout, "uniform subdivision of " + std::to_string(input.number_of_faces()) +
                              " faces, no sharp edges (best of " + std::to_string(repeat) + " interleaved runs)");
-    if(!cl.get("csv").empty() && !table.write_csv(cl.get("csv")))
-      throw std::runtime_error("cannot write '" + cl.get("csv") + "'");
+    table.write_csv_if_asked(cl.get("csv"));
     return EXIT_SUCCESS;
   } catch(const std::exception& e) {
     std::cerr << "bench_subdivision: " << e.what() << "\n";

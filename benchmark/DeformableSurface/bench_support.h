@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -120,6 +121,16 @@ public:
     line(header_);
     for(const auto& r : rows_)
       line(r);
+  }
+
+  // Writes the table as CSV when `path` is not empty (the benchmarks' --csv option); throws when it cannot.
+  void write_csv_if_asked(const std::string& path) const
+  {
+    if(path.empty())
+      return;
+    if(!write_csv(path))
+      throw std::runtime_error("cannot write '" + path + "'");
+    std::cerr << "wrote " << path << "\n";
   }
 
   bool write_csv(const std::string& path) const
