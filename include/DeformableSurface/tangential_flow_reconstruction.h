@@ -639,8 +639,8 @@ private:
     return f;
   }
 
-  // whether a vertex of the mesh lies within `r` of `p` (the grid of the last step, plus a scan of
-  // the vertices added since when the grid is empty)
+  // whether a vertex of the mesh lies within `r` of `p` (the grid is rebuilt before seeding and
+  // takes the vertices of each new seed)
   bool mesh_near(const Point_3& p, double r)
   {
     bool found = false;
@@ -793,14 +793,12 @@ private:
       for(vertex_descriptor v : vertices_around_face(halfedge(f, tm_), tm_)) {
         put(fixed, v, front_state(v) != Front_state::ACTIVE && is_border_vertex(v));
       }
-    std::vector<vertex_descriptor> created;
     auto on_split = [&](vertex_descriptor nv, vertex_descriptor a, vertex_descriptor b) {
       // a new vertex of a boundary edge is active when one end is
       const bool border = is_border_vertex(nv);
       const bool stopped = border && front_state(a) != Front_state::ACTIVE && front_state(b) != Front_state::ACTIVE;
       set_state(nv, !border ? Front_state::INTERIOR : stopped ? Front_state::COLLIDED : Front_state::ACTIVE);
       put(fixed, nv, stopped);
-      created.push_back(nv);
     };
     // 1. local subdivision: active faces much larger than the target get quadrisected
     const double max_area = 2 * std::sqrt(3.0) / 4 * max_len_ * max_len_;

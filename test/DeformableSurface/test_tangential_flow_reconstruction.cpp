@@ -271,7 +271,7 @@ TEST_CASE("a refinement level brings the mesh closer to the data and keeps it cl
   CHECK(centroid_error(fine) < 0.5 * centroid_error(coarse));
 }
 
-TEST_CASE("the CGAL kitten gives one closed component", "[tangential_flow][data]")
+TEST_CASE("the CGAL kitten gives one valid component that covers every point", "[tangential_flow][data]")
 {
   std::vector<P> pts;
   std::ifstream in(ds_test::data_path("points_3/kitten.xyz"));
