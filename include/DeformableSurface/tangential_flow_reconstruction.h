@@ -121,7 +121,7 @@ using Default_tangential_speed = Stopped_curvature_speed<Unit_field<typename Tan
   How a step works:
   1. new seeds, when no front is active: a random unvisited data point (seeded generator), its
      nearest unvisited point and the unvisited point nearest to their midpoint that is not collinear
-     (`Point_set_field_3::seed_triangle()`), `number_of_seeds` at a time;
+     (`Point_set_field_3::seed_triangle()`), `number_of_seeds` at a time; 
   2. growth of every active boundary vertex, with `F` clamped to `[0, 0.5 L / dt]` (`L` the target edge
      length: a front never retracts over its own mesh, nor jumps past a collision), then projection;
      a vertex whose tangent plane is lost (its position far from the centroid of its neighbours) stalls;
@@ -133,7 +133,14 @@ using Default_tangential_speed = Stopped_curvature_speed<Unit_field<typename Tan
      triangles and an edge collapse; the notch that opens next to the weld is zipped (ears whose outer
      angle is below 70 degrees are closed by a triangle, and the two vertices that come together are
      merged) — the on-the-fly stitching; an active vertex near a non-adjacent interior face stops
-     (`Front_state::NON_MANIFOLD` when the face is transverse);
+     (`Front_state::NON_MANIFOLD` when the face is transverse). A weld between two boundary loops of
+     one component adds a handle, so it needs the two vertices at least 16 edges apart in the mesh
+     (fronts that met around a tunnel of the object; fronts that crawl through a crease of the data
+     meet again a few edges away). A small loop (at most seven vertices) is closed only when it
+     closes a hole: a loop whose vertices all move across its plane to one side, with unvisited
+     data points ahead, is the cross-section of a thin tube that the front still climbs, and stays
+     open. A lone seed triangle grows at the velocity alone (at the corners of a seed much smaller
+     than `L` the tangential curvature would cancel it);
   5. post stitching, when every front has stopped: the closest pair of boundary vertices of two
      stopped fronts within `2.5 L` (facing each other) is welded, the vertices around the weld are
      activated and the growth goes on; boundary loops of at most five vertices are closed.
@@ -569,6 +576,9 @@ private:
     return 2 * CGAL_PI - sum;
   }
 
+  // the mesh distance (in edges) below which a weld of two loops of one component is not a handle
+  static constexpr int handle_hops = 16;
+
   // whether b is within `hops` steps of a along a's boundary loop
   bool near_along_front(halfedge_descriptor ha, vertex_descriptor b, int hops) const
   {
@@ -637,6 +647,13 @@ private:
     std::array<face_descriptor, 1> fs = {f};
     field_.mark_visited_near(fs, tm_, FT(visited_));
     return f;
+  }
+
+  // whether the border halfedge h is one of a triangle with no neighbour
+  bool lone_triangle(halfedge_descriptor h) const
+  {
+    const halfedge_descriptor o = opposite(h, tm_);
+    return is_border(opposite(next(o, tm_), tm_), tm_) && is_border(opposite(prev(o, tm_), tm_), tm_);
   }
 
   // whether a vertex of the mesh lies within `r` of `p` (the grid is rebuilt before seeding and
@@ -729,7 +746,9 @@ private:
       Front_point<Geom_traits> q;
       q.position = p;
       q.normal = frame.tangential_normal;
-      q.curvature = frame.tangential_curvature;
+      // (a lone seed triangle grows at the velocity alone: at the corners of a seed much smaller
+      // than L the tangential curvature would cancel it, and the seed would never grow)
+      q.curvature = lone_triangle(h) ? FT(0) : frame.tangential_curvature;
       q.time = time_;
       const double F = CGAL::to_double(speed(q));
       const double s = std::isfinite(F) ? (std::min)(max_step, (std::max)(0.0, F * dt_)) : 0.0;
@@ -886,7 +905,24 @@ private:
       return false;
     // fronts that meet are far apart in the mesh: vertices a few edges apart are one front (or the
     // two sides of a seam), and welding them would add a spurious handle
-    return !near_along_front(ha, b, 3) && !near_in_mesh(a, b, 6);
+    if(near_along_front(ha, b, 3) || near_in_mesh(a, b, 6))
+      return false;
+    // a weld between two boundary loops of one component adds a handle: only fronts that met
+    // around a tunnel of the object (far apart in the mesh) make one; fronts crawling through a
+    // crease of the data meet again a few edges away, and a handle there is spurious
+    return on_loop(ha, b) || !near_in_mesh(a, b, handle_hops);
+  }
+
+  // whether b is on the border loop of h
+  bool on_loop(halfedge_descriptor h, vertex_descriptor b) const
+  {
+    halfedge_descriptor g = h;
+    do {
+      if(target(g, tm_) == b)
+        return true;
+      g = next(g, tm_);
+    } while(g != h);
+    return false;
   }
 
   void detect_collisions()
@@ -1096,7 +1132,8 @@ private:
       return false;
 #ifdef DS_DEBUG_WELD
     { bool same = false; std::size_t n = 0; halfedge_descriptor g = ha_in; do { if(target(g, tm_) == b) same = true; g = next(g, tm_); } while(g != ha_in && ++n < 100000);
-      std::cerr << "weld it=" << status_.iterations << " same_loop=" << same << " d=" << dist(a, b) << " stA=" << int(get(state_, a)) << " stB=" << int(get(state_, b)) << "\n"; }
+      int hop = -1; for(int hh = 1; hh <= 60 && !same; ++hh) if(near_in_mesh(a, b, hh)) { hop = hh; break; }
+      std::cerr << "weld it=" << status_.iterations << " same_loop=" << same << " hops=" << hop << " d=" << dist(a, b) << " stA=" << int(get(state_, a)) << " stB=" << int(get(state_, b)) << " at " << pos(a) << "\n"; }
 #endif
     std::array<vertex_descriptor, 3> f1, f2;
     if(dist(a_next, b_prev) <= dist(a_prev, b_next)) {
@@ -1140,6 +1177,55 @@ private:
     return len(field_.point(field_.nearest_point(c)) - c) <= (std::max)(0.6 * L_, relative * longest);
   }
 
+  // whether the small border loop of h closes a hole, or is the cross-section of a thin tube that
+  // the front still climbs: its vertices move across its plane, all to one side, and there are
+  // unvisited data points ahead of them
+  bool closes_hole(halfedge_descriptor h) const
+  {
+    Vector_3 sum = CGAL::NULL_VECTOR;
+    std::size_t n = 0;
+    halfedge_descriptor g = h;
+    do {
+      sum = sum + (pos(target(g, tm_)) - CGAL::ORIGIN);
+      ++n;
+      g = next(g, tm_);
+    } while(g != h);
+    const Point_3 c = CGAL::ORIGIN + sum / double(n);
+    Vector_3 normal = CGAL::NULL_VECTOR; // Newell's normal of the loop
+    g = h;
+    do {
+      normal = normal + CGAL::cross_product(pos(source(g, tm_)) - c, pos(target(g, tm_)) - c);
+      g = next(g, tm_);
+    } while(g != h);
+    const double area2 = len(normal);
+    if(area2 == 0)
+      return true;
+    normal = normal / area2;
+    // the tangential normals of a closing hole lie in its plane, those of a tube's cross-section
+    // run along the tube: across the plane, all to one side
+    double along = 0;
+    g = h;
+    do {
+      along += CGAL::to_double(boundary_vertex_frame(g, tm_).tangential_normal * normal);
+      g = next(g, tm_);
+    } while(g != h);
+    along /= double(n);
+    if(std::abs(along) < 0.5)
+      return true;
+    if(along < 0)
+      normal = -normal;
+    const Vector_3 r(2 * L_, 2 * L_, 2 * L_);
+    std::vector<std::size_t> near;
+    field_.points_in_box(c - r, c + r, std::back_inserter(near));
+    std::size_t ahead = 0; // (a few, not one: a noisy point far off the surface is no tube)
+    for(std::size_t i : near) {
+      const Vector_3 cq = field_.point(i) - c;
+      if(!field_.is_visited(i) && len(cq) < 2 * L_ && CGAL::to_double(normal * cq) > 0.75 * L_)
+        ++ahead;
+    }
+    return ahead < 3;
+  }
+
   // closes the ears of the boundary at the given vertices and at the vertices they bring together
   void zip(std::vector<vertex_descriptor>& stack)
   {
@@ -1160,7 +1246,7 @@ private:
       if(loop == 3 && outer < CGAL_PI) { // (not the border of a lone triangle: its outer angles exceed pi)
         // a triangular hole: close it
         std::array<vertex_descriptor, 3> f = {u, v, x};
-        if(CGAL::Euler::can_add_face(f, tm_) && on_data(u, v, x)) {
+        if(CGAL::Euler::can_add_face(f, tm_) && on_data(u, v, x) && closes_hole(h_in)) {
           CGAL::Euler::add_face(f, tm_);
           ++status_.filled_holes;
         }
@@ -1169,7 +1255,9 @@ private:
       if(loop == 3 || u == x || halfedge(u, x, tm_).second)
         continue; // closing this ear would make an edge non-manifold
       const bool small_loop = loop <= 7 && dist(u, x) < 2 * max_len_;
-      if(!(outer < max_outer || (small_loop && outer < CGAL_PI)))
+      // (a small loop with data still unvisited near it is the cross-section of a thin tube that
+      // the front still climbs: no cap)
+      if(!(outer < max_outer || (small_loop && outer < CGAL_PI && closes_hole(h_in))))
         continue;
       std::array<vertex_descriptor, 3> f = {u, v, x};
       if(!CGAL::Euler::can_add_face(f, tm_) || !on_data(u, v, x))

@@ -252,7 +252,9 @@ TEST_CASE("a refinement level brings the mesh closer to the data and keeps it cl
   const auto status = DS::reconstruct_by_tangential_flow(
     pts, fine,
     DS::parameters::target_edge_length(
-      0.2, DS::parameters::number_of_refinement_levels(1u, DS::parameters::refinement_mode(DS::Refinement_mode::GLOBAL))));
+      0.2, DS::parameters::number_of_refinement_levels(1u, DS::parameters::refinement_mode(
+                                                                DS::Refinement_mode::GLOBAL, DS::parameters::variance_threshold(0.0)))));
+  // (a zero threshold: every face is above it, so the level is done whatever the fitting error)
   CHECK(status.refinement_levels == 1);
   CHECK(fine.number_of_faces() > coarse.number_of_faces());
   const DS::Mesh_topology t = DS::mesh_topology(fine);
@@ -271,7 +273,25 @@ TEST_CASE("a refinement level brings the mesh closer to the data and keeps it cl
   CHECK(centroid_error(fine) < 0.5 * centroid_error(coarse));
 }
 
-TEST_CASE("the CGAL kitten gives one valid component that covers every point", "[tangential_flow][data]")
+TEST_CASE("a seed much smaller than the edge length grows", "[tangential_flow]")
+{
+  // at the corners of a tiny triangle the tangential curvature exceeds the velocity
+  const std::vector<P> pts = ds_test::fibonacci_sphere<Epick>(4000, 1.0);
+  Mesh m;
+  DS::Tangential_flow_reconstruction_3<Mesh, CGAL::Sequential_tag> flow(pts, m);
+  const double e = 0.01 * flow.target_edge_length();
+  flow.add_seed_triangle(P(0, 0, 1), P(e, 0, 1), P(0, e, 1));
+  for(int i = 0; i < 20; ++i)
+    flow.step();
+  CHECK(m.number_of_faces() > 10);
+  flow.run();
+  const DS::Mesh_topology t = DS::mesh_topology(m);
+  CHECK(t.components == 1);
+  CHECK(t.boundary_loops == 0);
+  CHECK(t.euler_characteristic == 2);
+}
+
+TEST_CASE("the CGAL kitten gives one closed component of genus 1 that covers every point", "[tangential_flow][data]")
 {
   std::vector<P> pts;
   std::ifstream in(ds_test::data_path("points_3/kitten.xyz"));
@@ -284,6 +304,10 @@ TEST_CASE("the CGAL kitten gives one valid component that covers every point", "
   CHECK(status.components == 1);
   CHECK(status.unvisited_points == 0);
   CHECK(CGAL::is_valid_polygon_mesh(m));
+  // the tail makes the handle: the fronts that meet around it weld into one, and its tip is no cap
+  const DS::Mesh_topology t = DS::mesh_topology(m);
+  CHECK(t.boundary_loops == 0);
+  CHECK(t.euler_characteristic == 0);
 }
 
 TEST_CASE("bad input gets a clear error and leaves the mesh as it was", "[tangential_flow]")
