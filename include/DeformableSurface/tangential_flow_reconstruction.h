@@ -33,6 +33,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <random>
 #include <utility>
@@ -77,7 +78,7 @@ enum class Front_state : unsigned char
 {
   ACTIVE,        ///< moves along its tangential normal
   COLLIDED,      ///< stopped by a collision with another front, waiting to be stitched
-  STALLED,       ///< stopped because its speed vanished or its tangent plane was lost
+  STALLED,       ///< stopped because its tangential normal or its tangent plane was lost: on the border of an open object
   NON_MANIFOLD,  ///< a junction vertex of a non-manifold surface (not produced by this release: transverse vertex-face collisions are recorded by `non_manifold_vertices()` and stop the vertex as `COLLIDED`)
   INTERIOR       ///< not on the boundary (any more)
 };
@@ -144,6 +145,12 @@ using Default_tangential_speed = Stopped_curvature_speed<Unit_field<typename Tan
   5. post stitching, when every front has stopped: the closest pair of boundary vertices of two
      stopped fronts within `2.5 L` (facing each other) is welded, the vertices around the weld are
      activated and the growth goes on; boundary loops of at most five vertices are closed.
+
+  When the deformation stops, every stalled boundary vertex (the border of an open object) moves
+  back onto the data border: along the outward direction of the data there (from the centroid of
+  its `2 k` nearest points to it, in their plane) to the outermost of those points, four times as
+  the neighbours change, then onto their tangent plane; the faces around the border are relaxed
+  with the border fixed.
 
   Fronts of two seeds that meet with opposite orientations are reconciled by reversing the
   orientation of one of the two components first.
@@ -398,6 +405,7 @@ public:
       }
     }
     if(!status_.cancelled) {
+      snap_border();
       remove_small_components();
       for(unsigned level = 0; level < levels_; ++level) {
         refine(1);
@@ -1377,6 +1385,56 @@ private:
       for(vertex_descriptor v : vertices_around_face(halfedge(f, tm_), tm_))
         set_pos(v, field_.project_onto_quadric(pos(v)));
     return true;
+  }
+
+  // the border of an open object, where the fronts stalled: each stalled boundary vertex moves along
+  // its tangential normal to the outermost of its nearest data points, then onto the data; the
+  // faces around are relaxed with the border fixed
+  void snap_border()
+  {
+    std::vector<vertex_descriptor> border;
+    for(vertex_descriptor v : vertices(tm_))
+      if(front_state(v) == Front_state::STALLED && is_border_vertex(v))
+        border.push_back(v);
+    if(border.empty())
+      return;
+    // the outward direction of the data border at a vertex: from the centroid of its nearest points
+    // to it, in their plane (the data decide, not the ragged front)
+    const std::size_t k = 2 * field_.number_of_neighbors();
+    std::vector<std::size_t> near;
+    for(vertex_descriptor v : border) {
+      for(int round = 0; round < 4; ++round) { // (the nearest points change as the vertex moves)
+        const auto plane = field_.tangent_plane(pos(v), k);
+        Vector_3 u = pos(v) - plane.centroid;
+        u = u - (u * plane.normal) * plane.normal;
+        const double lu = len(u);
+        if(!(lu > 0.1 * spacing_))
+          break; // amid the data: no border here
+        u = u / lu;
+        near.clear();
+        field_.nearest_neighbors(pos(v), k, std::back_inserter(near));
+        double ahead = -std::numeric_limits<double>::infinity();
+        for(std::size_t i : near)
+          ahead = (std::max)(ahead, CGAL::to_double((field_.point(i) - pos(v)) * u));
+        set_pos(v, field_.project(pos(v) + (std::max)(-4 * L_, (std::min)(L_, ahead)) * u));
+      }
+    }
+    std::vector<face_descriptor> region;
+    auto fixed = get(CGAL::dynamic_vertex_property_t<bool>(), tm_);
+    for(vertex_descriptor v : border) {
+      put(fixed, v, true);
+      for(face_descriptor f : faces_around_target(halfedge(v, tm_), tm_))
+        if(f != boost::graph_traits<TriangleMesh>::null_face())
+          region.push_back(f);
+    }
+    std::sort(region.begin(), region.end());
+    region.erase(std::unique(region.begin(), region.end()), region.end());
+    relax_mesh_region(tm_, region, parameters::minimum_edge_length(min_len_).vertex_is_constrained_map(fixed).number_of_relaxation_steps(2));
+    // (the border vertices are fixed, so they survive the collapses; the faces around them are new)
+    for(vertex_descriptor b : border)
+      for(vertex_descriptor v : vertices_around_target(halfedge(b, tm_), tm_))
+        if(!get(fixed, v))
+          set_pos(v, field_.project_onto_quadric(pos(v)));
   }
 
   void remove_small_components()

@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -271,6 +272,36 @@ TEST_CASE("a refinement level brings the mesh closer to the data and keeps it cl
     return sum / double(m.number_of_faces());
   };
   CHECK(centroid_error(fine) < 0.5 * centroid_error(coarse));
+}
+
+TEST_CASE("a hemisphere gives one open component whose border lies on the rim", "[tangential_flow]")
+{
+  std::vector<P> pts;
+  for(const P& p : ds_test::fibonacci_sphere<Epick>(16000, 1.0))
+    if(p.z() >= 0)
+      pts.push_back(p);
+  Mesh m;
+  const auto status = DS::reconstruct_by_tangential_flow(pts, m);
+  CHECK(status.unvisited_points == 0);
+  CHECK(CGAL::is_valid_polygon_mesh(m));
+  const DS::Mesh_topology t = DS::mesh_topology(m);
+  CHECK(t.components == 1);
+  CHECK(t.boundary_loops == 1);
+  CHECK(t.euler_characteristic == 1);
+  // the border was moved back from where the fronts stalled (up to a few edges past the rim)
+  double sum = 0, worst = 0;
+  std::size_t n = 0;
+  for(auto h : m.halfedges())
+    if(m.is_border(h)) {
+      const P& p = m.point(m.target(h));
+      const double d = std::hypot(std::hypot(p.x(), p.y()) - 1, p.z());
+      sum += d;
+      worst = (std::max)(worst, d);
+      ++n;
+    }
+  REQUIRE(n > 20);
+  CHECK(sum / double(n) < 0.005);
+  CHECK(worst < 0.015);
 }
 
 TEST_CASE("a seed much smaller than the edge length grows", "[tangential_flow]")
