@@ -144,7 +144,8 @@ using Default_tangential_speed = Stopped_curvature_speed<Unit_field<typename Tan
      than `L` the tangential curvature would cancel it);
   5. post stitching, when every front has stopped: the closest pair of boundary vertices of two
      stopped fronts within `2.5 L` (facing each other) is welded, the vertices around the weld are
-     activated and the growth goes on; boundary loops of at most five vertices are closed.
+     activated and the growth goes on; then the holes left, boundary loops of at most 64 vertices,
+     are triangulated where the triangulation lies on the data.
 
   When the deformation stops, every stalled boundary vertex (the border of an open object) moves
   back onto the data border: along the outward direction of the data there (from the centroid of
@@ -600,12 +601,13 @@ private:
     return false;
   }
 
-  // the vertices within `hops` edges of a, sorted
-  std::vector<vertex_descriptor> mesh_ring(vertex_descriptor a, int hops) const
+  // breadth first from a, ring by ring, up to `hops` rings: the number of the ring that holds
+  // `target` (then it stops), else `hops + 1`; `seen` gets the vertices reached, sorted
+  int mesh_rings(vertex_descriptor a, int hops, vertex_descriptor target, std::vector<vertex_descriptor>& seen) const
   {
-    // breadth first, ring by ring; `seen` is kept sorted up to the current ring
-    std::vector<vertex_descriptor> ring = {a}, seen = {a};
-    for(int i = 0; i < hops && !ring.empty(); ++i) {
+    std::vector<vertex_descriptor> ring = {a};
+    seen = {a}; // (kept sorted up to the current ring)
+    for(int i = 1; i <= hops && !ring.empty(); ++i) {
       std::vector<vertex_descriptor> next_ring;
       for(vertex_descriptor v : ring)
         for(vertex_descriptor w : vertices_around_target(halfedge(v, tm_), tm_))
@@ -616,16 +618,27 @@ private:
       const std::size_t middle = seen.size();
       seen.insert(seen.end(), next_ring.begin(), next_ring.end());
       std::inplace_merge(seen.begin(), seen.begin() + middle, seen.end());
+      if(std::binary_search(next_ring.begin(), next_ring.end(), target))
+        return i;
       ring.swap(next_ring);
     }
+    return hops + 1;
+  }
+
+  // the vertices within `hops` edges of a, sorted
+  std::vector<vertex_descriptor> mesh_ring(vertex_descriptor a, int hops) const
+  {
+    std::vector<vertex_descriptor> seen;
+    mesh_rings(a, hops, boost::graph_traits<TriangleMesh>::null_vertex(), seen);
     return seen;
   }
 
-  // whether b is within `hops` edges of a in the mesh (two fronts that meet are far apart in it)
-  bool near_in_mesh(vertex_descriptor a, vertex_descriptor b, int hops) const
+  // the number of edges from a to b in the mesh, counted up to `hops + 1` (two fronts that meet
+  // are far apart in it)
+  int mesh_distance(vertex_descriptor a, vertex_descriptor b, int hops) const
   {
-    const std::vector<vertex_descriptor> ring = mesh_ring(a, hops);
-    return std::binary_search(ring.begin(), ring.end(), b);
+    std::vector<vertex_descriptor> seen;
+    return mesh_rings(a, hops, b, seen);
   }
 
   // the number of edges of the border loop of h, counted up to `cap`
@@ -913,12 +926,14 @@ private:
       return false;
     // fronts that meet are far apart in the mesh: vertices a few edges apart are one front (or the
     // two sides of a seam), and welding them would add a spurious handle
-    if(near_along_front(ha, b, 3) || near_in_mesh(a, b, 6))
+    if(near_along_front(ha, b, 3))
       return false;
-    // a weld between two boundary loops of one component adds a handle: only fronts that met
-    // around a tunnel of the object (far apart in the mesh) make one; fronts crawling through a
-    // crease of the data meet again a few edges away, and a handle there is spurious
-    return on_loop(ha, b) || !near_in_mesh(a, b, handle_hops);
+    // one search: vertices a few edges apart are one front (or the two sides of a seam); and a weld
+    // between two boundary loops of one component adds a handle: only fronts that met around a
+    // tunnel of the object (far apart in the mesh) make one; fronts crawling through a crease of
+    // the data meet again a few edges away, and a handle there is spurious
+    const int hops = mesh_distance(a, b, handle_hops);
+    return hops > 6 && (hops > handle_hops || on_loop(ha, b));
   }
 
   // whether b is on the border loop of h
@@ -1138,11 +1153,6 @@ private:
     const vertex_descriptor b_prev = source(hb_in, tm_), b_next = target(next(hb_in, tm_), tm_);
     if(a_prev == b_next || a_next == b_prev || a_next == b || b_next == a)
       return false;
-#ifdef DS_DEBUG_WELD
-    { bool same = false; std::size_t n = 0; halfedge_descriptor g = ha_in; do { if(target(g, tm_) == b) same = true; g = next(g, tm_); } while(g != ha_in && ++n < 100000);
-      int hop = -1; for(int hh = 1; hh <= 60 && !same; ++hh) if(near_in_mesh(a, b, hh)) { hop = hh; break; }
-      std::cerr << "weld it=" << status_.iterations << " same_loop=" << same << " hops=" << hop << " d=" << dist(a, b) << " stA=" << int(get(state_, a)) << " stB=" << int(get(state_, b)) << " at " << pos(a) << "\n"; }
-#endif
     std::array<vertex_descriptor, 3> f1, f2;
     if(dist(a_next, b_prev) <= dist(a_prev, b_next)) {
       f1 = {b_prev, b, a};
@@ -1335,7 +1345,6 @@ private:
     return true;
   }
 
-  // boundary loops of at most five vertices are closed by triangles
   // the holes left when every front has stopped: loops of at most 64 vertices, none of them
   // non-manifold, are triangulated (`Polygon_mesh_processing::triangulate_hole()`) when every
   // triangle of the patch lies on the data (else the patch is removed again: a loop around a thin
