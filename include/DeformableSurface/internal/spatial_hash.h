@@ -2,16 +2,14 @@
 #ifndef CGAL_DEFORMABLE_SURFACE_INTERNAL_SPATIAL_HASH_H
 #define CGAL_DEFORMABLE_SURFACE_INTERNAL_SPATIAL_HASH_H
 
-// A uniform grid over moving elements, rebuilt in O(n log n) by one sort: the collision detection
-// of the fronts rebuilds it once per step, which is cheaper than updating a tree as vertices move.
+// A uniform grid over moving elements, rebuilt in linear time by a counting sort into hashed
+// buckets: the collision detection of the fronts rebuilds it once per step, which is cheaper than
+// updating a tree as vertices move.
 
 #include <CGAL/number_utils.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
-#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -27,8 +25,7 @@ public:
   {
     cell_ = cell;
     entries_.clear();
-    cells_.clear();
-    sorted_ = true;
+    sorted_ = false;
   }
 
   template <class Point>
@@ -45,33 +42,23 @@ public:
   template <class Point, class Function>
   void for_each_near(const Point& q, double r, const Function& f)
   {
-    if(!sorted_) {
-      std::sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) { return a.key < b.key; });
-      // the range of each occupied cell: one hash look-up per cell visited by a query
-      cells_.clear();
-      cells_.reserve(entries_.size());
-      for(std::size_t i = 0; i < entries_.size();) {
-        std::size_t j = i;
-        while(j < entries_.size() && entries_[j].key == entries_[i].key)
-          ++j;
-        cells_.emplace(entries_[i].key, std::make_pair(i, j));
-        i = j;
-      }
-      sorted_ = true;
-    }
+    if(!sorted_)
+      bucket();
     const double x = CGAL::to_double(q.x()), y = CGAL::to_double(q.y()), z = CGAL::to_double(q.z());
     const double r2 = r * r;
     for(std::int64_t i = coord(x - r); i <= coord(x + r); ++i)
       for(std::int64_t j = coord(y - r); j <= coord(y + r); ++j)
         for(std::int64_t k = coord(z - r); k <= coord(z + r); ++k) {
-          const auto cell = cells_.find(key(i, j, k));
-          if(cell == cells_.end())
-            continue;
-          for(auto it = entries_.begin() + cell->second.first, end = entries_.begin() + cell->second.second; it != end; ++it) {
-            const double dx = it->x - x, dy = it->y - y, dz = it->z - z;
+          const std::uint64_t c = key(i, j, k);
+          const std::size_t b = slot(c);
+          for(std::size_t e = start_[b]; e < start_[b + 1]; ++e) {
+            const Entry& it = bucketed_[e];
+            if(it.key != c) // another cell of the same bucket
+              continue;
+            const double dx = it.x - x, dy = it.y - y, dz = it.z - z;
             const double d2 = dx * dx + dy * dy + dz * dz;
             if(d2 <= r2)
-              f(it->id, d2);
+              f(it.id, d2);
           }
         }
   }
@@ -90,9 +77,33 @@ private:
     return ((std::uint64_t(i) & m) << 42) | ((std::uint64_t(j) & m) << 21) | (std::uint64_t(k) & m);
   }
 
+  std::size_t slot(std::uint64_t c) const { return static_cast<std::size_t>((c * 0x9E3779B97F4A7C15ull) >> shift_); }
+
+  // a counting sort of the entries by hashed cell (linear time: the grid is rebuilt every step)
+  void bucket()
+  {
+    shift_ = 63;
+    std::size_t buckets = 2;
+    while(buckets < 2 * entries_.size()) {
+      buckets *= 2;
+      --shift_;
+    }
+    start_.assign(buckets + 1, 0);
+    for(const Entry& e : entries_)
+      ++start_[slot(e.key) + 1];
+    for(std::size_t b = 0; b < buckets; ++b)
+      start_[b + 1] += start_[b];
+    bucketed_.resize(entries_.size());
+    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+    for(const Entry& e : entries_)
+      bucketed_[fill[slot(e.key)]++] = e;
+    sorted_ = true;
+  }
+
   double cell_ = 1;
-  std::vector<Entry> entries_;
-  std::unordered_map<std::uint64_t, std::pair<std::size_t, std::size_t> > cells_;
+  std::vector<Entry> entries_, bucketed_;
+  std::vector<std::size_t> start_ = std::vector<std::size_t>(3, 0);
+  int shift_ = 63;
   bool sorted_ = true;
 };
 
