@@ -1195,6 +1195,24 @@ private:
     return len(field_.point(field_.nearest_point(c)) - c) <= (std::max)(0.6 * L_, relative * longest);
   }
 
+  // whether the triangle (p, q, r) lies on the data where the random sampling left a gap (its
+  // centroid up to 2 spacings from the nearest point): the nearest points are planar around the
+  // centroid, the centroid is on their plane and the triangle lies along it (the cap of a thin tube
+  // fails: the points around it form a ring, not a plane)
+  bool on_sparse_data(vertex_descriptor p, vertex_descriptor q, vertex_descriptor r) const
+  {
+    const Point_3 c = CGAL::centroid(pos(p), pos(q), pos(r));
+    if(len(field_.point(field_.nearest_point(c)) - c) > L_)
+      return false;
+    const auto plane = field_.tangent_plane(c);
+    const Vector_3 n = CGAL::cross_product(pos(q) - pos(p), pos(r) - pos(p));
+    const double nn = len(n);
+    return plane.normal != CGAL::NULL_VECTOR && nn > 0 &&
+           plane.eigenvalues[0] <= 0.05 * (plane.eigenvalues[1] + plane.eigenvalues[2]) &&
+           std::abs(CGAL::to_double((c - plane.centroid) * plane.normal)) <= 0.2 * L_ &&
+           std::abs(CGAL::to_double(n * plane.normal)) >= 0.9 * nn;
+  }
+
   // whether the small border loop of h closes a hole, or is the cross-section of a thin tube that
   // the front still climbs: its vertices move across its plane, all to one side, and there are
   // unvisited data points ahead of them
@@ -1376,7 +1394,8 @@ private:
     bool on = !patch.empty();
     for(face_descriptor f : patch) {
       const halfedge_descriptor g = halfedge(f, tm_);
-      on = on && on_data(source(g, tm_), target(g, tm_), target(next(g, tm_), tm_), 0.3);
+      const vertex_descriptor p = source(g, tm_), q = target(g, tm_), r = target(next(g, tm_), tm_);
+      on = on && (on_data(p, q, r, 0.3) || on_sparse_data(p, q, r));
     }
     if(!on) {
       for(face_descriptor f : patch)
