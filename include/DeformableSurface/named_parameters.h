@@ -27,6 +27,7 @@ CGAL_DS_NAMED_PARAMETER_TAG(time_step_t, time_step)
 CGAL_DS_NAMED_PARAMETER_TAG(target_edge_length_t, target_edge_length)
 CGAL_DS_NAMED_PARAMETER_TAG(collision_distance_t, collision_distance)
 CGAL_DS_NAMED_PARAMETER_TAG(visited_distance_t, visited_distance)
+CGAL_DS_NAMED_PARAMETER_TAG(maximum_gap_size_t, maximum_gap_size)
 CGAL_DS_NAMED_PARAMETER_TAG(number_of_seeds_t, number_of_seeds)
 CGAL_DS_NAMED_PARAMETER_TAG(speed_function_t, speed_function)
 CGAL_DS_NAMED_PARAMETER_TAG(number_of_refinement_levels_t, number_of_refinement_levels)
@@ -60,6 +61,7 @@ CGAL_DS_NAMED_PARAMETER_TAG(number_of_refinement_levels_t, number_of_refinement_
   | `edge_split_visitor(v)` | called as `v(new_vertex, a, b)` for every edge `(a, b)` split, to interpolate vertex properties | the refinements of `subdivision.h` and `adaptive_refinement.h`, `relax_mesh_region()` |
   | `velocity(v)`, `time_step(dt)`, `speed_function(F)` | the speed of a growing front and its explicit time step | `Tangential_flow_reconstruction_3` |
   | `target_edge_length(l)`, `collision_distance(d)`, `visited_distance(d)` | the resolution of a reconstruction, how close fronts meet, how close a point is flowed over | `Tangential_flow_reconstruction_3` |
+  | `maximum_gap_size(d)` | gaps of the sampling up to this wide are bridged; wider ones are holes and borders of an open surface | `Tangential_flow_reconstruction_3` |
   | `number_of_seeds(n)`, `number_of_refinement_levels(n)` | seeds growing at once; levels of detail after the initial shape | `Tangential_flow_reconstruction_3` |
 */
 namespace parameters {
@@ -102,6 +104,7 @@ CGAL_DS_NAMED_PARAMETER(time_step_t, time_step)
 CGAL_DS_NAMED_PARAMETER(target_edge_length_t, target_edge_length)
 CGAL_DS_NAMED_PARAMETER(collision_distance_t, collision_distance)
 CGAL_DS_NAMED_PARAMETER(visited_distance_t, visited_distance)
+CGAL_DS_NAMED_PARAMETER(maximum_gap_size_t, maximum_gap_size)
 CGAL_DS_NAMED_PARAMETER(number_of_seeds_t, number_of_seeds)
 CGAL_DS_NAMED_PARAMETER(speed_function_t, speed_function)
 CGAL_DS_NAMED_PARAMETER(number_of_refinement_levels_t, number_of_refinement_levels)

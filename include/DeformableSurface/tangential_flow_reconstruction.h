@@ -231,6 +231,11 @@ public:
         \cgalParamType{`double`}
         \cgalParamDefault{`2 s`}
       \cgalParamNEnd
+      \cgalParamNBegin{maximum_gap_size}
+        \cgalParamDescription{a front that has moved past its nearest points (farther than `L` from their centroid) stops there, on the border of an open surface, when no data point lies ahead of it within this distance; a narrower gap of the sampling is bridged, and a hole of the mesh whose triangulation stays this close to the data is filled}
+        \cgalParamType{`double`}
+        \cgalParamDefault{`3 L`}
+      \cgalParamNEnd
       \cgalParamNBegin{velocity}
         \cgalParamDescription{the constant `v` of the default speed `F = (v + k) g`, in inverse length units (as the curvature `k`)}
         \cgalParamType{`double`}
@@ -307,6 +312,7 @@ public:
     min_len_ = choose_parameter(get_parameter(np, internal_np::minimum_edge_length), 0.6 * L_);
     collision_ = choose_parameter(get_parameter(np, internal_np::collision_distance), 0.75 * L_);
     visited_ = choose_parameter(get_parameter(np, internal_np::visited_distance), 2 * spacing_);
+    gap_ = choose_parameter(get_parameter(np, internal_np::maximum_gap_size), 3 * L_);
     velocity_ = choose_parameter(get_parameter(np, internal_np::velocity), 8.0 / L_);
     internal::check_positive(max_len_, where, "maximum_edge_length");
     internal::check_positive(min_len_, where, "minimum_edge_length");
@@ -314,6 +320,7 @@ public:
       internal::throw_invalid_argument(where, "parameter 'minimum_edge_length' must be below half of 'maximum_edge_length'");
     internal::check_positive(collision_, where, "collision_distance");
     internal::check_positive(visited_, where, "visited_distance");
+    internal::check_positive(gap_, where, "maximum_gap_size");
     internal::check_positive(velocity_, where, "velocity");
     dt_ = choose_parameter(get_parameter(np, internal_np::time_step), 0.3 * L_ / velocity_);
     internal::check_positive(dt_, where, "time_step");
@@ -779,7 +786,9 @@ private:
       // the neighbours lie around their centroid within their in-plane spread: a position much
       // farther has left the data (an open border, or a gap), so the vertex stops there
       const double spread = std::sqrt((std::max)(0.0, plane.eigenvalues[1] + plane.eigenvalues[2]));
-      if(!internal::is_finite_point_3(projected) || len(projected - plane.centroid) > 3 * spread + 0.5 * L_) {
+      const double off_centre = len(projected - plane.centroid);
+      if(!internal::is_finite_point_3(projected) || off_centre > 3 * spread + 0.5 * L_ ||
+         (off_centre > L_ && !data_ahead(projected, plane.normal, frame.tangential_normal))) {
         stalled[i] = 1;
         target_point[i] = p;
         return;
@@ -793,6 +802,23 @@ private:
       else
         set_pos(v, target_point[i]);
     }
+  }
+
+  // whether a data point lies ahead of a front vertex at p (moving along t on the plane of normal
+  // N), within the largest gap of the sampling that the fronts bridge: none past the border of an
+  // open surface
+  bool data_ahead(const Point_3& p, const Vector_3& N, const Vector_3& t) const
+  {
+    const Vector_3 r(gap_, gap_, gap_);
+    std::vector<std::size_t> near;
+    field_.points_in_box(p - r, p + r, std::back_inserter(near));
+    for(std::size_t i : near) {
+      const Vector_3 pq = field_.point(i) - p;
+      const double d = len(pq);
+      if(d < gap_ && CGAL::to_double(pq * t) > 0.25 * L_ && std::abs(CGAL::to_double(pq * N)) < 0.5 * d)
+        return true;
+    }
+    return false;
   }
 
   // ---------------------------------------------------------------- relaxation
@@ -837,7 +863,11 @@ private:
       // a new vertex of a boundary edge is active when one end is
       const bool border = is_border_vertex(nv);
       const bool stopped = border && front_state(a) != Front_state::ACTIVE && front_state(b) != Front_state::ACTIVE;
-      set_state(nv, !border ? Front_state::INTERIOR : stopped ? Front_state::COLLIDED : Front_state::ACTIVE);
+      const bool on_border = stopped && front_state(a) == Front_state::STALLED && front_state(b) == Front_state::STALLED;
+      set_state(nv, !border      ? Front_state::INTERIOR
+                    : on_border ? Front_state::STALLED
+                    : stopped   ? Front_state::COLLIDED
+                                : Front_state::ACTIVE);
       put(fixed, nv, stopped);
     };
     // 1. local subdivision: active faces much larger than the target get quadrisected
@@ -1387,19 +1417,29 @@ private:
         ++status_.filled_holes;
   }
 
-  bool fill_hole(halfedge_descriptor h)
+  bool patch_on_data(const std::vector<face_descriptor>& patch) const
   {
-    std::vector<face_descriptor> patch;
-    CGAL::Polygon_mesh_processing::triangulate_hole(tm_, h, std::back_inserter(patch));
     bool on = !patch.empty();
     for(face_descriptor f : patch) {
       const halfedge_descriptor g = halfedge(f, tm_);
       const vertex_descriptor p = source(g, tm_), q = target(g, tm_), r = target(next(g, tm_), tm_);
       on = on && (on_data(p, q, r, 0.3) || on_sparse_data(p, q, r));
     }
-    if(!on) {
-      for(face_descriptor f : patch)
-        CGAL::Euler::remove_face(halfedge(f, tm_), tm_);
+    return on;
+  }
+
+  void remove_patch(const std::vector<face_descriptor>& patch)
+  {
+    for(face_descriptor f : patch)
+      CGAL::Euler::remove_face(halfedge(f, tm_), tm_);
+  }
+
+  bool fill_hole(halfedge_descriptor h)
+  {
+    std::vector<face_descriptor> patch;
+    CGAL::Polygon_mesh_processing::triangulate_hole(tm_, h, std::back_inserter(patch));
+    if(!patch_on_data(patch)) {
+      remove_patch(patch);
       return false;
     }
     for(face_descriptor f : patch)
@@ -1519,7 +1559,7 @@ private:
   Field field_;
   Speed_function speed_;
   typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<unsigned char> >::type state_;
-  double spacing_ = 0, L_ = 0, max_len_ = 0, min_len_ = 0, collision_ = 0, visited_ = 0, velocity_ = 0, dt_ = 0;
+  double spacing_ = 0, L_ = 0, max_len_ = 0, min_len_ = 0, collision_ = 0, visited_ = 0, gap_ = 0, velocity_ = 0, dt_ = 0;
   double variance_threshold_ = 0;
   std::size_t seeds_at_once_ = 1, max_iterations_ = 0, cursor_ = 0, post_stitch_budget_ = 2000;
   unsigned levels_ = 0;

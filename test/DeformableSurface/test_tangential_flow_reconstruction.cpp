@@ -304,6 +304,38 @@ TEST_CASE("a hemisphere gives one open component whose border lies on the rim", 
   CHECK(worst < 0.015);
 }
 
+TEST_CASE("the fronts stop at the border of a hole in the data", "[tangential_flow]")
+{
+  // a wavy square sheet with a round hole of radius 0.3 (about 6 edge lengths): the fronts used
+  // to flow across the hole, folding over each other inside it
+  std::mt19937 g(11);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::vector<P> pts;
+  while(pts.size() < 6000) {
+    const double x = U(g), y = U(g);
+    if(x * x + y * y >= 0.3 * 0.3)
+      pts.emplace_back(x, y, 0.1 * std::sin(2 * x) * std::cos(2 * y));
+  }
+  Mesh m;
+  const auto status = DS::reconstruct_by_tangential_flow(pts, m);
+  CHECK(status.unvisited_points == 0);
+  CHECK(CGAL::is_valid_polygon_mesh(m));
+  const DS::Mesh_topology t = DS::mesh_topology(m);
+  CHECK(t.components == 1);
+  CHECK(t.boundary_loops >= 2); // the sheet's border and the hole
+  // nothing covers the hole (the border may stop up to an edge inside it)
+  std::size_t inside = 0, outside = 0;
+  for(auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    const P c = CGAL::centroid(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h))));
+    const double r = std::hypot(c.x(), c.y());
+    inside += r < 0.2 ? 1 : 0;
+    outside += std::max(std::abs(c.x()), std::abs(c.y())) > 1.06 ? 1 : 0;
+  }
+  CHECK(inside == 0);
+  CHECK(outside == 0); // nor does the mesh spill over the sheet's border
+}
+
 TEST_CASE("a seed much smaller than the edge length grows", "[tangential_flow]")
 {
   // at the corners of a tiny triangle the tangential curvature exceeds the velocity
