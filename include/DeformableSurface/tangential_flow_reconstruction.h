@@ -33,8 +33,8 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <utility>
 #include <vector>
@@ -122,10 +122,12 @@ using Default_tangential_speed = Stopped_curvature_speed<Unit_field<typename Tan
   How a step works:
   1. new seeds, when no front is active: a random unvisited data point (seeded generator), its
      nearest unvisited point and the unvisited point nearest to their midpoint that is not collinear
-     (`Point_set_field_3::seed_triangle()`), `number_of_seeds` at a time; 
+     (`Point_set_field_3::seed_triangle()`), `number_of_seeds` at a time;
   2. growth of every active boundary vertex, with `F` clamped to `[0, 0.5 L / dt]` (`L` the target edge
      length: a front never retracts over its own mesh, nor jumps past a collision), then projection;
-     a vertex whose tangent plane is lost (its position far from the centroid of its neighbours) stalls;
+     a vertex whose tangent plane is lost (its position far from the centroid of its neighbours)
+     stalls, and so does one farther than `L` from that centroid with no data point ahead of it within
+     `maximum_gap_size` (past the border of an open object);
   3. relaxation of the faces within two rings of the active vertices, and projection of their
      vertices onto the data;
   4. collisions: an active boundary vertex within `collision_distance` of a boundary vertex (or of the
@@ -232,7 +234,7 @@ public:
         \cgalParamDefault{`2 s`}
       \cgalParamNEnd
       \cgalParamNBegin{maximum_gap_size}
-        \cgalParamDescription{a front that has moved past its nearest points (farther than `L` from their centroid) stops there, on the border of an open surface, when no data point lies ahead of it within this distance; a narrower gap of the sampling is bridged, and a hole of the mesh whose triangulation stays this close to the data is filled}
+        \cgalParamDescription{a front that has moved past its nearest points (farther than `L` from their centroid) stops there, on the border of an open surface, when no data point lies ahead of it within this distance; a narrower gap of the sampling is bridged}
         \cgalParamType{`double`}
         \cgalParamDefault{`3 L`}
       \cgalParamNEnd
@@ -809,16 +811,27 @@ private:
   // open surface
   bool data_ahead(const Point_3& p, const Vector_3& N, const Vector_3& t) const
   {
-    const Vector_3 r(gap_, gap_, gap_);
+    return count_points_near(p, gap_, 1, [&](std::size_t, const Vector_3& pq, double d) {
+             return CGAL::to_double(pq * t) > 0.25 * L_ && std::abs(CGAL::to_double(pq * N)) < 0.5 * d;
+           }) > 0;
+  }
+
+  // the data points i within distance r of c for which accept(i, q_i - c, |q_i - c|) holds,
+  // counted up to `enough`
+  template <class Accept>
+  std::size_t count_points_near(const Point_3& c, double r, std::size_t enough, const Accept& accept) const
+  {
+    const Vector_3 half(r, r, r);
     std::vector<std::size_t> near;
-    field_.points_in_box(p - r, p + r, std::back_inserter(near));
+    field_.points_in_box(c - half, c + half, std::back_inserter(near));
+    std::size_t n = 0;
     for(std::size_t i : near) {
-      const Vector_3 pq = field_.point(i) - p;
-      const double d = len(pq);
-      if(d < gap_ && CGAL::to_double(pq * t) > 0.25 * L_ && std::abs(CGAL::to_double(pq * N)) < 0.5 * d)
-        return true;
+      const Vector_3 cq = field_.point(i) - c;
+      const double d = len(cq);
+      if(d < r && accept(i, cq, d) && ++n >= enough)
+        break;
     }
-    return false;
+    return n;
   }
 
   // ---------------------------------------------------------------- relaxation
@@ -1280,16 +1293,10 @@ private:
       return true;
     if(along < 0)
       normal = -normal;
-    const Vector_3 r(2 * L_, 2 * L_, 2 * L_);
-    std::vector<std::size_t> near;
-    field_.points_in_box(c - r, c + r, std::back_inserter(near));
-    std::size_t ahead = 0; // (a few, not one: a noisy point far off the surface is no tube)
-    for(std::size_t i : near) {
-      const Vector_3 cq = field_.point(i) - c;
-      if(!field_.is_visited(i) && len(cq) < 2 * L_ && CGAL::to_double(normal * cq) > 0.75 * L_)
-        ++ahead;
-    }
-    return ahead < 3;
+    // (a few, not one: a noisy point far off the surface is no tube)
+    return count_points_near(c, 2 * L_, 3, [&](std::size_t i, const Vector_3& cq, double) {
+             return !field_.is_visited(i) && CGAL::to_double(normal * cq) > 0.75 * L_;
+           }) < 3;
   }
 
   // closes the ears of the boundary at the given vertices and at the vertices they bring together
@@ -1456,8 +1463,8 @@ private:
   }
 
   // the border of an open object, where the fronts stalled: each stalled boundary vertex moves along
-  // its tangential normal to the outermost of its nearest data points, then onto the data; the
-  // faces around are relaxed with the border fixed
+  // the outward direction of the data to the outermost of its nearest data points, then onto the
+  // data; the faces around are relaxed with the border fixed
   void snap_border()
   {
     std::vector<vertex_descriptor> border;

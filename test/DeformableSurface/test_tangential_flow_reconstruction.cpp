@@ -65,6 +65,16 @@ double radial_error(const Mesh& m, const P& c, double r, double* mean = nullptr)
   return worst;
 }
 
+// reconstructs pts with the defaults into m, checks that every point is covered and the mesh is
+// valid, and returns its topology
+DS::Mesh_topology reconstruct_covering(const std::vector<P>& pts, Mesh& m)
+{
+  const auto status = DS::reconstruct_by_tangential_flow(pts, m);
+  CHECK(status.unvisited_points == 0);
+  CHECK(CGAL::is_valid_polygon_mesh(m));
+  return DS::mesh_topology(m);
+}
+
 // a visitor that checks the mesh after every step
 struct Validity_visitor
 {
@@ -281,10 +291,7 @@ TEST_CASE("a hemisphere gives one open component whose border lies on the rim", 
     if(p.z() >= 0)
       pts.push_back(p);
   Mesh m;
-  const auto status = DS::reconstruct_by_tangential_flow(pts, m);
-  CHECK(status.unvisited_points == 0);
-  CHECK(CGAL::is_valid_polygon_mesh(m));
-  const DS::Mesh_topology t = DS::mesh_topology(m);
+  const DS::Mesh_topology t = reconstruct_covering(pts, m);
   CHECK(t.components == 1);
   CHECK(t.boundary_loops == 1);
   CHECK(t.euler_characteristic == 1);
@@ -317,10 +324,7 @@ TEST_CASE("the fronts stop at the border of a hole in the data", "[tangential_fl
       pts.emplace_back(x, y, 0.1 * std::sin(2 * x) * std::cos(2 * y));
   }
   Mesh m;
-  const auto status = DS::reconstruct_by_tangential_flow(pts, m);
-  CHECK(status.unvisited_points == 0);
-  CHECK(CGAL::is_valid_polygon_mesh(m));
-  const DS::Mesh_topology t = DS::mesh_topology(m);
+  const DS::Mesh_topology t = reconstruct_covering(pts, m);
   CHECK(t.components == 1);
   CHECK(t.boundary_loops >= 2); // the sheet's border and the hole
   // nothing covers the hole (the border may stop up to an edge inside it)
@@ -334,6 +338,40 @@ TEST_CASE("the fronts stop at the border of a hole in the data", "[tangential_fl
   }
   CHECK(inside == 0);
   CHECK(outside == 0); // nor does the mesh spill over the sheet's border
+}
+
+TEST_CASE("the collision grid finds exactly the points within the radius", "[tangential_flow]")
+{
+  // cells hashed into shared buckets, negative coordinates, an empty grid, a rebuild
+  std::mt19937 g(17);
+  std::uniform_real_distribution<double> U(-3, 3);
+  CGAL::Deformable_surface::internal::Spatial_hash_3<int> grid;
+  grid.clear(0.25);
+  int calls = 0;
+  grid.for_each_near(P(0, 0, 0), 1.0, [&](int, double) { ++calls; });
+  CHECK(calls == 0);
+  for(int round = 0; round < 2; ++round) {
+    std::vector<P> pts;
+    for(int i = 0; i < 2000; ++i)
+      pts.emplace_back(U(g), U(g), U(g));
+    grid.clear(round == 0 ? 0.25 : 0.6);
+    for(int i = 0; i < int(pts.size()); ++i)
+      grid.insert(pts[i], i);
+    for(int q = 0; q < 50; ++q) {
+      const P c(U(g), U(g), U(g));
+      const double r = 0.1 + 0.02 * q;
+      std::vector<int> found, expected;
+      grid.for_each_near(c, r, [&](int i, double d2) {
+        found.push_back(i);
+        CHECK(d2 == Approx(CGAL::squared_distance(c, pts[i])));
+      });
+      for(int i = 0; i < int(pts.size()); ++i)
+        if(CGAL::squared_distance(c, pts[i]) <= r * r)
+          expected.push_back(i);
+      std::sort(found.begin(), found.end());
+      CHECK(found == expected); // each once
+    }
+  }
 }
 
 TEST_CASE("a seed much smaller than the edge length grows", "[tangential_flow]")

@@ -25,7 +25,7 @@ public:
   {
     cell_ = cell;
     entries_.clear();
-    sorted_ = false;
+    bucketed_up_to_date_ = false;
   }
 
   template <class Point>
@@ -33,7 +33,7 @@ public:
   {
     const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y()), z = CGAL::to_double(p.z());
     entries_.push_back(Entry{key(coord(x), coord(y), coord(z)), id, x, y, z});
-    sorted_ = false;
+    bucketed_up_to_date_ = false;
   }
 
   std::size_t size() const { return entries_.size(); }
@@ -42,7 +42,7 @@ public:
   template <class Point, class Function>
   void for_each_near(const Point& q, double r, const Function& f)
   {
-    if(!sorted_)
+    if(!bucketed_up_to_date_)
       bucket();
     const double x = CGAL::to_double(q.x()), y = CGAL::to_double(q.y()), z = CGAL::to_double(q.z());
     const double r2 = r * r;
@@ -94,17 +94,17 @@ private:
     for(std::size_t b = 0; b < buckets; ++b)
       start_[b + 1] += start_[b];
     bucketed_.resize(entries_.size());
-    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+    fill_.assign(start_.begin(), start_.end() - 1);
     for(const Entry& e : entries_)
-      bucketed_[fill[slot(e.key)]++] = e;
-    sorted_ = true;
+      bucketed_[fill_[slot(e.key)]++] = e;
+    bucketed_up_to_date_ = true;
   }
 
   double cell_ = 1;
   std::vector<Entry> entries_, bucketed_;
-  std::vector<std::size_t> start_ = std::vector<std::size_t>(3, 0);
+  std::vector<std::size_t> start_ = std::vector<std::size_t>(3, 0), fill_; // (fill_: kept to reuse its storage)
   int shift_ = 63;
-  bool sorted_ = true;
+  bool bucketed_up_to_date_ = true;
 };
 
 } // namespace internal
