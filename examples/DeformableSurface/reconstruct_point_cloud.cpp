@@ -5,10 +5,12 @@
 //                           [--edge-length L] [--random-seed S]
 //
 // Seeds grow over the points along their local tangent planes until every point is flowed over;
-// each object of the data becomes one component. No normals are needed. Default: CGAL's kitten.
+// each object of the data becomes one component. No normals are needed. Open surfaces keep their
+// borders; sheets that meet another surface are attached to it, and the output is the welded,
+// possibly non-manifold surface (counted as written). Default: CGAL's kitten.
 #include "example_support.h"
 
-#include <DeformableSurface/mesh_topology.h>
+#include <DeformableSurface/nonmanifold_junctions.h>
 #include <DeformableSurface/point_set_field_3.h>
 #include <DeformableSurface/tangential_flow_reconstruction.h>
 #include <DeformableSurface/visitor.h>
@@ -113,27 +115,37 @@ int main(int argc, char** argv)
                                                          levels, DS::parameters::refinement_mode(mode))))))
                       .random_seed(random_seed);
     Mesh mesh;
+    std::vector<DS::Junction_curve<Mesh::Vertex_index> > junctions;
     DS::Progress_bar_visitor progress(std::cerr, "tangential flow");
     ds_example::Timer timer;
     auto run = [&](auto tag) {
       DS::Tangential_flow_reconstruction_3<Mesh, decltype(tag)> flow(points, mesh, np);
-      return flow.run(std::ref(progress));
+      const DS::Tangential_flow_status result = flow.run(std::ref(progress));
+      junctions = flow.junctions();
+      return result;
     };
     const DS::Tangential_flow_status status =
       threads == 1 ? run(CGAL::Sequential_tag()) : run(CGAL::Parallel_if_available_tag());
     const double seconds = timer.seconds();
 
-    if(!CGAL::IO::write_polygon_mesh(output, mesh, CGAL::parameters::stream_precision(17)))
+    // the sheets welded along their junctions: the true, possibly non-manifold, surface
+    if(!DS::write_nonmanifold_soup(output, mesh, junctions))
       throw std::runtime_error("cannot write '" + output + "'");
     std::cerr << "wrote " << output << '\n';
-    const DS::Mesh_topology topology = DS::mesh_topology(mesh);
+    std::vector<Point> welded_points;
+    std::vector<std::vector<std::size_t> > welded_faces;
+    DS::weld_junctions(mesh, junctions, welded_points, welded_faces);
+    const DS::Soup_topology topology = DS::polygon_soup_topology(welded_faces);
     ds_example::summary("points", points.size());
     ds_example::summary("vertices", topology.vertices);
     ds_example::summary("faces", topology.faces);
     ds_example::summary("components", topology.components);
     ds_example::summary("boundary_loops", topology.boundary_loops);
+    ds_example::summary("nonmanifold_edges", topology.nonmanifold_edges);
     ds_example::summary("euler_characteristic", topology.euler_characteristic);
-    ds_example::summary("genus", topology.genus);
+    if(topology.nonmanifold_edges == 0) // (a genus for manifold surfaces only)
+      ds_example::summary("genus", (2 * long(topology.components) - topology.euler_characteristic - long(topology.boundary_loops)) / 2);
+    ds_example::summary("junction_curves", junctions.size());
     ds_example::summary("unvisited_points", status.unvisited_points);
     ds_example::summary("iterations", status.iterations);
     ds_example::summary("seeds", status.seeds);

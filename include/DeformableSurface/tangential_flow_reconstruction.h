@@ -14,6 +14,7 @@
 #include <DeformableSurface/mesh_relaxation.h>
 #include <DeformableSurface/mesh_topology.h>
 #include <DeformableSurface/named_parameters.h>
+#include <DeformableSurface/nonmanifold_junctions.h>
 #include <DeformableSurface/point_set_field_3.h>
 #include <DeformableSurface/speed_functions.h>
 #include <DeformableSurface/visitor.h>
@@ -51,8 +52,10 @@ struct Tangential_flow_status
 {
   std::size_t iterations = 0;             ///< deformation steps done
   std::size_t seeds = 0;                  ///< seed triangles placed (automatic and given)
-  std::size_t components = 0;             ///< connected components of the mesh
-  std::size_t boundary_loops = 0;         ///< boundary loops of the mesh (0 when every surface is closed)
+  std::size_t components = 0;             ///< connected components of the surface (sheets joined by a junction are one)
+  std::size_t boundary_loops = 0;         ///< boundary loops of the surface (0 when every surface is closed; a sheet's border along a junction is not one)
+  std::size_t junction_curves = 0;        ///< non-manifold junction curves (`Tangential_flow_reconstruction_3::junctions()`)
+  std::size_t nonmanifold_edges = 0;      ///< edges of three faces or more of the welded surface (`weld_junctions()`)
   std::size_t vertices = 0;               ///< vertices of the mesh
   std::size_t faces = 0;                  ///< faces of the mesh
   std::size_t unvisited_points = 0;       ///< data points no front has flowed over
@@ -374,6 +377,8 @@ public:
   {
     if(finished_)
       return false;
+    if(count_active() == 0)
+      demote_lone_non_manifold();
     if(count_active() == 0 && !post_stitch() && !start_seeds()) {
       close_small_loops();
       finished_ = true;
@@ -385,6 +390,8 @@ public:
     grow();
     relax();
     detect_collisions();
+    if(status_.iterations % progress_period == 0)
+      stop_stuck_vertices();
     time_ += dt_;
     update_status(false);
     return true;
@@ -417,6 +424,7 @@ public:
     if(!status_.cancelled) {
       snap_border();
       remove_small_components();
+      attach_junctions();
       for(unsigned level = 0; level < levels_; ++level) {
         refine(1);
         report.phase = "refining";
@@ -471,6 +479,10 @@ public:
   /// The vertices stopped by a vertex-face collision with a transverse interior face (non-manifold
   /// candidates), in the order of detection; some may have been removed from the mesh since.
   const std::vector<vertex_descriptor>& non_manifold_vertices() const { return non_manifold_; }
+  /// The junction curves of the non-manifold surface (`run()` attaches them when the deformation
+  /// stops): pairs of coincident vertices of two sheets of the mesh, welded by `weld_junctions()` and
+  /// `write_nonmanifold_soup()`.
+  const std::vector<Junction_curve<vertex_descriptor> >& junctions() const { return junctions_; }
   /// The average spacing `s` of the points.
   double average_spacing() const { return spacing_; }
   /// The target edge length `L`.
@@ -806,6 +818,28 @@ private:
     }
   }
 
+  // the period, in steps, of the progress check of the fronts
+  static constexpr std::size_t progress_period = 32;
+
+  // an active vertex that moved less than L/4 in the last `progress_period` steps is held between
+  // projections that undo its moves (where two surfaces of the data nearly touch): it stops, so
+  // that the run ends
+  void stop_stuck_vertices()
+  {
+    collect_front();
+    std::vector<std::pair<vertex_descriptor, Point_3> > now;
+    for(halfedge_descriptor h : front_)
+      now.emplace_back(target(h, tm_), pos(target(h, tm_)));
+    std::sort(now.begin(), now.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for(const auto& before : front_positions_) {
+      const auto it = std::lower_bound(now.begin(), now.end(), before,
+                                       [](const auto& x, const auto& y) { return x.first < y.first; });
+      if(it != now.end() && it->first == before.first && len(it->second - before.second) < 0.25 * L_)
+        set_state(before.first, Front_state::COLLIDED);
+    }
+    front_positions_.swap(now);
+  }
+
   // whether a data point lies ahead of a front vertex at p (moving along t on the plane of normal
   // N), within the largest gap of the sampling that the fronts bridge: none past the border of an
   // open surface
@@ -877,8 +911,10 @@ private:
       const bool border = is_border_vertex(nv);
       const bool stopped = border && front_state(a) != Front_state::ACTIVE && front_state(b) != Front_state::ACTIVE;
       const bool on_border = stopped && front_state(a) == Front_state::STALLED && front_state(b) == Front_state::STALLED;
+      const bool junction = stopped && front_state(a) == Front_state::NON_MANIFOLD && front_state(b) == Front_state::NON_MANIFOLD;
       set_state(nv, !border      ? Front_state::INTERIOR
                     : on_border ? Front_state::STALLED
+                    : junction  ? Front_state::NON_MANIFOLD
                     : stopped   ? Front_state::COLLIDED
                                 : Front_state::ACTIVE);
       put(fixed, nv, stopped);
@@ -1134,9 +1170,9 @@ private:
         const double cosine = std::abs(CGAL::to_double(nf * na));
         const double off_plane = std::abs(CGAL::to_double(nf * (pos(a) - CGAL::centroid(p, q, r))));
         if(cosine < 0.5) {
-          // a transverse sheet: recorded as a non-manifold candidate; the vertex stops like a
-          // collided one (its hole is stitched or closed), the junction itself is not built
-          set_state(a, Front_state::COLLIDED);
+          // a transverse sheet: a non-manifold vertex, attached to that sheet when the
+          // deformation stops (`attach_junctions()`)
+          set_state(a, Front_state::NON_MANIFOLD);
           non_manifold_.push_back(a);
           return true;
         }
@@ -1462,6 +1498,339 @@ private:
     return true;
   }
 
+  // ---------------------------------------------------------------- non-manifold junctions
+  // the closest point to the boundary vertex a on a face transverse to a's sheet (normals at more
+  // than 60 degrees) and not adjacent to a (no vertex within six rings of it), within `reach`
+  bool transverse_target(vertex_descriptor a, double reach, Point_3& closest)
+  {
+    // the sheet's normal from the faces within two rings (the faces at a front that stopped can
+    // be ruffled)
+    Vector_3 na = CGAL::NULL_VECTOR;
+    std::vector<face_descriptor> sheet_faces;
+    for(vertex_descriptor x : mesh_ring(a, 2))
+      for(face_descriptor f : faces_around_target(halfedge(x, tm_), tm_))
+        if(f != boost::graph_traits<TriangleMesh>::null_face())
+          sheet_faces.push_back(f);
+    std::sort(sheet_faces.begin(), sheet_faces.end());
+    sheet_faces.erase(std::unique(sheet_faces.begin(), sheet_faces.end()), sheet_faces.end());
+    for(face_descriptor f : sheet_faces)
+      na = na + face_normal(f);
+    if(!(len(na) > 0))
+      return false;
+    na = na / len(na);
+    std::vector<face_descriptor> near_faces;
+    all_vertices_.for_each_near(pos(a), reach + max_len_, [&](vertex_descriptor w, double) {
+      for(face_descriptor f : faces_around_target(halfedge(w, tm_), tm_))
+        if(f != boost::graph_traits<TriangleMesh>::null_face())
+          near_faces.push_back(f);
+    });
+    std::sort(near_faces.begin(), near_faces.end());
+    near_faces.erase(std::unique(near_faces.begin(), near_faces.end()), near_faces.end());
+    std::vector<vertex_descriptor> ring;
+    double best = reach;
+    bool found = false;
+    for(face_descriptor f : near_faces) {
+      const Point_3 c = closest_on_face(f, pos(a));
+      const double d = len(c - pos(a));
+      if(d > best)
+        continue;
+      if(ring.empty())
+        ring = mesh_ring(a, 6);
+      bool adjacent = false;
+      for(vertex_descriptor x : vertices_around_face(halfedge(f, tm_), tm_))
+        adjacent = adjacent || std::binary_search(ring.begin(), ring.end(), x);
+      bool on_border = false; // (the surface met goes on around the junction)
+      for(vertex_descriptor x : vertices_around_face(halfedge(f, tm_), tm_))
+        on_border = on_border || is_border_vertex(x);
+      const Vector_3 nf = face_normal(f);
+      const double lf = len(nf);
+      if(adjacent || on_border || !(lf > 0) || std::abs(CGAL::to_double(nf * na)) / lf >= 0.5)
+        continue;
+      best = d;
+      closest = c;
+      found = true;
+    }
+    if(!found)
+      return false;
+    // the sheet is on data of its own: into the sheet from a, the tangent plane of the data is the
+    // sheet's (a fold of a front between two close surfaces is not)
+    Vector_3 inward = CGAL::NULL_VECTOR;
+    for(face_descriptor f : sheet_faces)
+      inward = inward + (CGAL::centroid(pos(source(halfedge(f, tm_), tm_)), pos(target(halfedge(f, tm_), tm_)),
+                                        pos(target(next(halfedge(f, tm_), tm_), tm_))) - pos(a));
+    inward = inward - CGAL::to_double(inward * na) * na;
+    if(!(len(inward) > 0))
+      return false;
+    const auto plane = field_.tangent_plane(pos(a) + 1.5 * L_ * inward / len(inward));
+    if(std::abs(CGAL::to_double(plane.normal * na)) < 0.9)
+      return false;
+    // the surface met goes on at both sides of the sheet (a sheet that only comes near a surface,
+    // a crease or a fold of one surface, has it at one side only)
+    auto model_near = [&](const Point_3& p) {
+      bool any = false;
+      all_vertices_.for_each_near(p, 0.75 * L_, [&](vertex_descriptor w, double) {
+        any = any || !std::binary_search(ring.begin(), ring.end(), w);
+      });
+      return any;
+    };
+    const bool both_sides = model_near(closest + 1.5 * L_ * na) && model_near(closest - 1.5 * L_ * na);
+#ifdef DS_DEBUG_JUNCTION
+    std::cerr << "jt a=" << pos(a) << " na=" << na << " t=" << closest << " both=" << both_sides << "\n";
+#endif
+    return both_sides;
+  }
+
+  Point_3 closest_on_face(face_descriptor f, const Point_3& p) const
+  {
+    const halfedge_descriptor h = halfedge(f, tm_);
+    const typename Geom_traits::Triangle_3 t(pos(source(h, tm_)), pos(target(h, tm_)), pos(target(next(h, tm_), tm_)));
+    return Geom_traits().construct_projected_point_3_object()(t, p);
+  }
+
+  // the closest point to p on the faces within two rings of the model vertex s
+  Point_3 closest_near(vertex_descriptor s, const Point_3& p) const
+  {
+    Point_3 best = pos(s);
+    double best_d = len(p - best);
+    for(vertex_descriptor w : mesh_ring(s, 1))
+      for(face_descriptor f : faces_around_target(halfedge(w, tm_), tm_)) {
+        if(f == boost::graph_traits<TriangleMesh>::null_face())
+          continue;
+        const Point_3 c = closest_on_face(f, p);
+        if(len(c - p) < best_d) {
+          best_d = len(c - p);
+          best = c;
+        }
+      }
+    return best;
+  }
+
+  // moves the model vertex w to t, or as far towards it as its faces stay unflipped and keep a
+  // fifth of their area
+  void snap_model_vertex(vertex_descriptor w, const Point_3& t)
+  {
+    const Point_3 start = pos(w);
+    std::vector<std::pair<face_descriptor, Vector_3> > before;
+    for(face_descriptor f : faces_around_target(halfedge(w, tm_), tm_))
+      if(f != boost::graph_traits<TriangleMesh>::null_face())
+        before.emplace_back(f, face_normal(f));
+    for(double fraction : {1.0, 0.5, 0.25}) {
+      set_pos(w, start + fraction * (t - start));
+      bool fine = true;
+      for(const auto& fn : before) {
+        const Vector_3 n = face_normal(fn.first);
+        fine = fine && CGAL::to_double(n * fn.second) > 0.2 * CGAL::to_double(fn.second.squared_length());
+      }
+      if(fine)
+        return;
+    }
+    set_pos(w, start);
+  }
+
+  // splits the sheet's border edge (a, b) at its midpoint; the new vertex is a junction vertex
+  vertex_descriptor split_border_edge(vertex_descriptor a, vertex_descriptor b)
+  {
+    const auto ab = halfedge(a, b, tm_);
+    const Point_3 mid = CGAL::midpoint(pos(a), pos(b));
+    internal::No_edge_tags no_tags;
+    internal::No_split_observer no_observer;
+    const halfedge_descriptor h = internal::split_triangle_edge_at(tm_, get(CGAL::vertex_point, tm_), edge(ab.first, tm_), mid, no_tags,
+                                                                   no_observer, [](halfedge_descriptor, face_descriptor) {})
+                                    .first;
+    const vertex_descriptor m = target(h, tm_) == a || target(h, tm_) == b ? source(h, tm_) : target(h, tm_);
+    set_state(m, Front_state::NON_MANIFOLD);
+    return m;
+  }
+
+  // Duan, Yang, Qin, section 3.2: the chain of non-manifold vertices is merged with the surface it
+  // meets by vertex snapping. The model vertex closest to the first chain vertex's projection moves
+  // there; for each next chain vertex, when its projection is within the reach of the one-ring of
+  // the previous model vertex, the closest vertex of that one-ring moves to it, else a chain vertex
+  // is inserted midway and merged first. The chain vertices take the model vertices' positions, so
+  // consecutive pairs of each side are coincident edges: welded, the non-manifold edges.
+  void attach_chain(std::vector<vertex_descriptor> chain, std::vector<Point_3> targets, bool closed)
+  {
+    using Curve = Junction_curve<vertex_descriptor>;
+    // a model vertex: inside the surface met, not yet on the curve, and far from the chain in the
+    // mesh (welded to a vertex of one of its faces, a face would collapse)
+    std::vector<vertex_descriptor> sheet_ring;
+    auto is_model = [&](vertex_descriptor w, const Curve& curve) {
+      return !is_border_vertex(w) && std::find(curve.model.begin(), curve.model.end(), w) == curve.model.end() &&
+             !std::binary_search(sheet_ring.begin(), sheet_ring.end(), w);
+    };
+    auto near_sheet = [&](vertex_descriptor c) {
+      sheet_ring = mesh_ring(c, 3);
+      for(vertex_descriptor x : chain)
+        sheet_ring.push_back(x);
+      std::sort(sheet_ring.begin(), sheet_ring.end());
+    };
+    Curve curve;
+    // the first model vertex: the closest to the first projection
+    vertex_descriptor first = boost::graph_traits<TriangleMesh>::null_vertex();
+    double best = max_len_;
+    near_sheet(chain[0]);
+    all_vertices_.for_each_near(targets[0], max_len_, [&](vertex_descriptor w, double) {
+      if(is_model(w, curve) && len(pos(w) - targets[0]) < best) {
+        best = len(pos(w) - targets[0]);
+        first = w;
+      }
+    });
+    if(first == boost::graph_traits<TriangleMesh>::null_vertex())
+      return;
+    auto merge = [&](vertex_descriptor c, vertex_descriptor w, const Point_3& t) {
+      snap_model_vertex(w, t);
+      set_pos(c, pos(w));
+      curve.sheet.push_back(c);
+      curve.model.push_back(w);
+    };
+    merge(chain[0], first, targets[0]);
+    // the next model vertex for a chain vertex whose projection is t: the closest of the one-ring
+    // of the previous one, or null when t is beyond that one-ring (or the one-ring is used up)
+    auto next_model = [&](const Point_3& t, bool closing) {
+      const vertex_descriptor s = curve.model.back();
+      vertex_descriptor best_w = boost::graph_traits<TriangleMesh>::null_vertex();
+      double best_d = std::numeric_limits<double>::infinity(), reach = 0;
+      for(vertex_descriptor w : vertices_around_target(halfedge(s, tm_), tm_)) {
+        reach = (std::max)(reach, dist(s, w));
+        if(!is_model(w, curve) || (closing && w == curve.model.front()))
+          continue;
+        if(len(pos(w) - t) < best_d) {
+          best_d = len(pos(w) - t);
+          best_w = w;
+        }
+      }
+      return len(t - pos(s)) <= reach ? best_w : boost::graph_traits<TriangleMesh>::null_vertex();
+    };
+    std::size_t budget = 4 * chain.size() + 16;
+    for(std::size_t i = 1; i < chain.size() && budget > 0; --budget) {
+      near_sheet(chain[i]);
+      const vertex_descriptor w = next_model(targets[i], false);
+      if(w != boost::graph_traits<TriangleMesh>::null_vertex()) {
+        merge(chain[i], w, targets[i]);
+        ++i;
+        continue;
+      }
+      if(dist(chain[i - 1], chain[i]) < 0.25 * L_)
+        break; // no way along the model: the junction ends here
+      const vertex_descriptor m = split_border_edge(chain[i - 1], chain[i]);
+      chain.insert(chain.begin() + std::ptrdiff_t(i), m);
+      targets.insert(targets.begin() + std::ptrdiff_t(i), closest_near(curve.model.back(), pos(m)));
+    }
+    curve.closed = false;
+    if(closed && curve.sheet.size() == chain.size()) {
+      // the last model vertex must be a neighbour of the first: chain vertices are inserted on the
+      // closing edge until it is
+      for(int k = 0; k < 8 && !curve.closed; ++k) {
+        if(halfedge(curve.model.back(), curve.model.front(), tm_).second) {
+          curve.closed = true;
+          break;
+        }
+        const vertex_descriptor c = curve.sheet.back();
+        if(dist(c, curve.sheet.front()) < 0.25 * L_)
+          break;
+        const vertex_descriptor m = split_border_edge(c, curve.sheet.front());
+        chain.push_back(m);
+        near_sheet(m);
+        const Point_3 t = closest_near(curve.model.back(), pos(m));
+        const vertex_descriptor w = next_model(t, true);
+        if(w == boost::graph_traits<TriangleMesh>::null_vertex())
+          break;
+        merge(m, w, t);
+      }
+    }
+    if(curve.sheet.size() >= 2)
+      junctions_.push_back(std::move(curve));
+  }
+
+  using Junction_chain = std::pair<std::vector<vertex_descriptor>, std::vector<Point_3> >;
+
+  // the non-manifold vertices, in chains along their boundary loops: the runs of at least three
+  // boundary vertices near a transverse face (with their closest points there), in the loops that
+  // hold a vertex stopped as `NON_MANIFOLD`; `closed` says which chains are whole loops
+  void junction_chains(std::vector<Junction_chain>& chains, std::vector<bool>& closed)
+  {
+    chains.clear();
+    closed.clear();
+    rebuild_vertex_grid();
+    auto seen = get(CGAL::dynamic_halfedge_property_t<bool>(), tm_);
+    for(halfedge_descriptor h : halfedges(tm_))
+      put(seen, h, false);
+    for(halfedge_descriptor h : halfedges(tm_)) {
+      if(!is_border(h, tm_) || get(seen, h))
+        continue;
+      std::vector<vertex_descriptor> loop;
+      bool any = false;
+      for(halfedge_descriptor g : halfedges_around_face(h, tm_)) {
+        put(seen, g, true);
+        loop.push_back(target(g, tm_));
+        any = any || front_state(target(g, tm_)) == Front_state::NON_MANIFOLD;
+      }
+      if(!any)
+        continue;
+      std::vector<Point_3> targets(loop.size());
+      std::vector<char> near(loop.size());
+      for(std::size_t i = 0; i < loop.size(); ++i)
+        near[i] = transverse_target(loop[i], collision_, targets[i]);
+      const auto off = std::find(near.begin(), near.end(), char(0));
+      if(off == near.end()) {
+        chains.emplace_back(loop, targets);
+        closed.push_back(true);
+        continue;
+      }
+      // runs of near vertices, from a vertex that is not
+      const std::size_t start = std::size_t(off - near.begin());
+      Junction_chain run;
+      for(std::size_t k = 1; k <= loop.size(); ++k) {
+        const std::size_t i = (start + k) % loop.size();
+        if(near[i]) {
+          run.first.push_back(loop[i]);
+          run.second.push_back(targets[i]);
+        }
+        if((!near[i] || k == loop.size()) && !run.first.empty()) {
+          if(run.first.size() >= 3) {
+            chains.push_back(run);
+            closed.push_back(false);
+          }
+          run.first.clear();
+          run.second.clear();
+        }
+      }
+    }
+  }
+
+  // when the fronts stop: a vertex stopped as non-manifold that is in no chain (the face it met
+  // was stitched away, or it met a fold of its own sheet) is only collided, so that the post
+  // stitching and the hole fill take it
+  void demote_lone_non_manifold()
+  {
+    if(non_manifold_.size() == non_manifold_checked_)
+      return;
+    non_manifold_checked_ = non_manifold_.size();
+    std::vector<Junction_chain> chains;
+    std::vector<bool> closed;
+    junction_chains(chains, closed);
+    std::vector<vertex_descriptor> kept;
+    for(const Junction_chain& chain : chains)
+      kept.insert(kept.end(), chain.first.begin(), chain.first.end());
+    std::sort(kept.begin(), kept.end());
+    for(halfedge_descriptor h : halfedges(tm_))
+      if(is_border(h, tm_) && front_state(target(h, tm_)) == Front_state::NON_MANIFOLD &&
+         !std::binary_search(kept.begin(), kept.end(), target(h, tm_)))
+        set_state(target(h, tm_), Front_state::COLLIDED);
+  }
+
+  // the chains of non-manifold vertices are projected onto the surface they meet and attached to it
+  void attach_junctions()
+  {
+    if(non_manifold_.empty())
+      return;
+    std::vector<Junction_chain> chains;
+    std::vector<bool> closed;
+    junction_chains(chains, closed);
+    for(std::size_t i = 0; i < chains.size(); ++i)
+      attach_chain(chains[i].first, chains[i].second, closed[i]);
+  }
+
   // the border of an open object, where the fronts stalled: each stalled boundary vertex moves along
   // the outward direction of the data to the outermost of its nearest data points, then onto the
   // data; the faces around are relaxed with the border fixed
@@ -1555,10 +1924,21 @@ private:
     status_.active_vertices = count_active();
     status_.unvisited_points = field_.size() - field_.number_of_visited() + isolated_;
     status_.time = time_;
-    if(topology) {
+    status_.junction_curves = junctions_.size();
+    if(topology && junctions_.empty()) {
       const Mesh_topology t = mesh_topology(tm_);
       status_.components = t.components;
       status_.boundary_loops = t.boundary_loops;
+      status_.nonmanifold_edges = 0;
+    } else if(topology) {
+      // counted on the welded surface
+      std::vector<Point_3> points;
+      std::vector<std::vector<std::size_t> > polygons;
+      weld_junctions(tm_, junctions_, points, polygons);
+      const Soup_topology t = polygon_soup_topology(polygons);
+      status_.components = t.components;
+      status_.boundary_loops = t.boundary_loops;
+      status_.nonmanifold_edges = t.nonmanifold_edges;
     }
   }
 
@@ -1576,9 +1956,11 @@ private:
   bool finished_ = false;
   Tangential_flow_status status_;
   std::vector<halfedge_descriptor> front_;
+  std::vector<std::pair<vertex_descriptor, Point_3> > front_positions_; // at the last progress check
   std::vector<vertex_descriptor> dead_, non_manifold_;
+  std::vector<Junction_curve<vertex_descriptor> > junctions_;
   std::vector<std::pair<vertex_descriptor, vertex_descriptor> > failed_pairs_;
-  std::size_t isolated_ = 0;
+  std::size_t isolated_ = 0, non_manifold_checked_ = 0;
   internal::Spatial_hash_3<vertex_descriptor> all_vertices_;
 };
 

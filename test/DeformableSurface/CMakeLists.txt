@@ -26,6 +26,7 @@ ds_add_test(test_subdivision)
 ds_add_test(test_adaptive_refinement)
 ds_add_test(test_mesh_relaxation)
 ds_add_test(test_mesh_topology)
+ds_add_test(test_nonmanifold_junctions)
 ds_add_test(test_speed_functions)
 ds_add_test(test_tangential_flow_reconstruction)
 

@@ -6,6 +6,8 @@
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/subdivision_method_3.h>
 
+#include "../../examples/DeformableSurface/example_clouds.h"
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -37,16 +39,7 @@ template <class K>
 std::vector<typename K::Point_3> fibonacci_sphere(std::size_t n, double r = 1,
                                                   typename K::Point_3 c = typename K::Point_3(0, 0, 0))
 {
-  std::vector<typename K::Point_3> pts;
-  pts.reserve(n);
-  const double golden = CGAL_PI * (3 - std::sqrt(5.0));
-  for(std::size_t i = 0; i < n; ++i) {
-    const double z = 1 - 2 * (double(i) + 0.5) / double(n);
-    const double s = std::sqrt(1 - z * z);
-    const double t = golden * double(i);
-    pts.emplace_back(c.x() + r * s * std::cos(t), c.y() + r * s * std::sin(t), c.z() + r * z);
-  }
-  return pts;
+  return ds_example::fibonacci_sphere(n, r, c);
 }
 
 /// A flat disc of radius R in the plane z = 0: a centre vertex and `rings` rings of `m` vertices each,

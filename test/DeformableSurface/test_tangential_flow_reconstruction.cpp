@@ -12,6 +12,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <random>
 #include <vector>
 
@@ -315,14 +316,7 @@ TEST_CASE("the fronts stop at the border of a hole in the data", "[tangential_fl
 {
   // a wavy square sheet with a round hole of radius 0.3 (about 6 edge lengths): the fronts used
   // to flow across the hole, folding over each other inside it
-  std::mt19937 g(11);
-  std::uniform_real_distribution<double> U(-1, 1);
-  std::vector<P> pts;
-  while(pts.size() < 6000) {
-    const double x = U(g), y = U(g);
-    if(x * x + y * y >= 0.3 * 0.3)
-      pts.emplace_back(x, y, 0.1 * std::sin(2 * x) * std::cos(2 * y));
-  }
+  const std::vector<P> pts = ds_example::sheet_with_hole_cloud<P>();
   Mesh m;
   const DS::Mesh_topology t = reconstruct_covering(pts, m);
   CHECK(t.components == 1);
@@ -338,6 +332,67 @@ TEST_CASE("the fronts stop at the border of a hole in the data", "[tangential_fl
   }
   CHECK(inside == 0);
   CHECK(outside == 0); // nor does the mesh spill over the sheet's border
+}
+
+TEST_CASE("a sphere with a ring on its equator gives one surface whose junction is the equator", "[tangential_flow]")
+{
+  const std::vector<P> pts = ds_example::saturn_cloud<P>();
+  Mesh m;
+  DS::Tangential_flow_reconstruction_3<Mesh, CGAL::Sequential_tag> flow(pts, m);
+  Validity_visitor visitor{&m};
+  const DS::Tangential_flow_status status = flow.run(std::ref(visitor));
+  CHECK(visitor.all_valid);
+  CHECK(CGAL::is_valid_polygon_mesh(m));
+  CHECK(status.unvisited_points == 0);
+  CHECK(status.converged);
+  // as sheets: the closed sphere and the ring, apart
+  const DS::Mesh_topology sheets = DS::mesh_topology(m);
+  CHECK(sheets.components == 2);
+  // welded: one surface, the ring's outer rim its only border
+  CHECK(status.components == 1);
+  CHECK(status.boundary_loops == 1);
+  REQUIRE(status.junction_curves == 1);
+  const auto& junction = flow.junctions().front();
+  CHECK(junction.closed);
+  REQUIRE(junction.sheet.size() == junction.model.size());
+  for(std::size_t i = 0; i < junction.sheet.size(); ++i)
+    CHECK(m.point(junction.sheet[i]) == m.point(junction.model[i])); // coincident
+  std::vector<P> points;
+  std::vector<std::vector<std::size_t> > faces;
+  DS::weld_junctions(m, flow.junctions(), points, faces);
+  const DS::Soup_topology welded = DS::polygon_soup_topology(faces);
+  CHECK(welded.components == 1);
+  CHECK(welded.nonmanifold_edges == status.nonmanifold_edges);
+  // the junction goes round the equator (circumference 2 pi, edges of about L) ...
+  CHECK(double(welded.nonmanifold_edges) > 0.7 * 2 * CGAL_PI / flow.target_edge_length());
+  CHECK(double(welded.nonmanifold_edges) < 2.0 * 2 * CGAL_PI / flow.target_edge_length());
+  // ... and the non-manifold edges are there and nowhere else
+  std::map<std::pair<std::size_t, std::size_t>, int> count;
+  for(const auto& f : faces)
+    for(std::size_t i = 0; i < f.size(); ++i)
+      ++count[std::make_pair((std::min)(f[i], f[(i + 1) % f.size()]), (std::max)(f[i], f[(i + 1) % f.size()]))];
+  double worst_z = 0, worst_r = 0;
+  for(const auto& e : count)
+    if(e.second > 2)
+      for(std::size_t v : {e.first.first, e.first.second}) {
+        worst_z = (std::max)(worst_z, std::abs(points[v].z()));
+        worst_r = (std::max)(worst_r, std::abs(std::sqrt(CGAL::to_double((points[v] - CGAL::ORIGIN).squared_length())) - 1));
+      }
+  CHECK(worst_z < 0.5 * flow.target_edge_length());
+  CHECK(worst_r < 0.03);
+}
+
+TEST_CASE("a plane strip touching a sphere tangentially is not a junction", "[tangential_flow]")
+{
+  const std::vector<P> pts = ds_example::sphere_and_tangent_strip_cloud<P>();
+  Mesh m;
+  const DS::Tangential_flow_status status = DS::reconstruct_by_tangential_flow(pts, m);
+  CHECK(status.converged); // (fronts held between the two surfaces used to move for ever)
+  CHECK(status.unvisited_points == 0);
+  CHECK(CGAL::is_valid_polygon_mesh(m));
+  CHECK(status.junction_curves == 0);
+  CHECK(status.nonmanifold_edges == 0);
+  CHECK(status.components == 2);
 }
 
 TEST_CASE("the collision grid finds exactly the points within the radius", "[tangential_flow]")

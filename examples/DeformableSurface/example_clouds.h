@@ -1,0 +1,82 @@
+// Generated point clouds with known surfaces, shared by the examples, the benchmarks and the tests.
+#ifndef DS_EXAMPLE_CLOUDS_H
+#define DS_EXAMPLE_CLOUDS_H
+
+#include <CGAL/number_type_config.h>
+
+#include <cmath>
+#include <cstddef>
+#include <random>
+#include <vector>
+
+namespace ds_example {
+
+// n points spread evenly on the sphere of radius r centred at c (a Fibonacci spiral)
+template <class Point>
+std::vector<Point> fibonacci_sphere(std::size_t n, double r = 1, const Point& c = Point(0, 0, 0))
+{
+  std::vector<Point> pts;
+  pts.reserve(n);
+  const double golden = CGAL_PI * (3 - std::sqrt(5.0));
+  for(std::size_t i = 0; i < n; ++i) {
+    const double z = 1 - 2 * (double(i) + 0.5) / double(n);
+    const double s = std::sqrt(1 - z * z);
+    const double t = golden * double(i);
+    pts.emplace_back(c.x() + r * s * std::cos(t), c.y() + r * s * std::sin(t), c.z() + r * z);
+  }
+  return pts;
+}
+
+// "Saturn": the unit sphere (`sphere_points` points) and a flat ring in the plane z = 0 from
+// radius 1 to `outer`, sampled at random with the same density: a non-manifold surface whose
+// junction is the equator
+template <class Point>
+std::vector<Point> saturn_cloud(std::size_t sphere_points = 8000, double outer = 1.8, unsigned seed = 13)
+{
+  std::vector<Point> pts = fibonacci_sphere<Point>(sphere_points);
+  const std::size_t ring_points = std::size_t(double(sphere_points) * (outer * outer - 1) / 4 + 0.5);
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<double> u(-outer, outer);
+  for(std::size_t n = 0; n < ring_points;) {
+    const double x = u(g), y = u(g), r2 = x * x + y * y;
+    if(r2 < 1 || r2 > outer * outer)
+      continue;
+    pts.emplace_back(x, y, 0);
+    ++n;
+  }
+  return pts;
+}
+
+// an open wavy square sheet z = 0.1 sin(2x) cos(2y) over [-1, 1]^2 with a round hole of radius
+// `hole` at its centre, `n` points at random: a surface with two boundary loops
+template <class Point>
+std::vector<Point> sheet_with_hole_cloud(std::size_t n = 6000, double hole = 0.3, unsigned seed = 11)
+{
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Point> pts;
+  while(pts.size() < n) {
+    const double x = u(g), y = u(g);
+    if(x * x + y * y >= hole * hole)
+      pts.emplace_back(x, y, 0.1 * std::sin(2 * x) * std::cos(2 * y));
+  }
+  return pts;
+}
+
+// the unit sphere (`sphere_points` points) and a flat strip 4 x 1 in the plane z = 1 that touches
+// it at its top, sampled at random with the same density: two surfaces, no junction
+template <class Point>
+std::vector<Point> sphere_and_tangent_strip_cloud(std::size_t sphere_points = 8000, unsigned seed = 13)
+{
+  std::vector<Point> pts = fibonacci_sphere<Point>(sphere_points);
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<double> x(-2, 2), y(-0.5, 0.5);
+  const std::size_t strip_points = std::size_t(double(sphere_points) * 4 / (4 * CGAL_PI) + 0.5);
+  for(std::size_t n = 0; n < strip_points; ++n)
+    pts.emplace_back(x(g), y(g), 1.0);
+  return pts;
+}
+
+} // namespace ds_example
+
+#endif
