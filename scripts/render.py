@@ -5,7 +5,7 @@
               [--size W,H] [--title TEXT] [--point-size S] [--no-highlight] [--zoom Z]
 
 Meshes are flat-shaded with a light at the camera; boundary edges (used by one face) are drawn in
-red and non-manifold edges (used by three faces or more) in blue, unless --no-highlight. Point sets
+red and non-manifold edges (used by three faces or more) in blue, over the faces, unless --no-highlight. Point sets
 are coloured by their normals (when the file has them), by height, or uniformly. Uses Debian's
 python3-matplotlib; run it with /usr/bin/python3.
 """
@@ -194,7 +194,9 @@ def main(argv):
     elev, azim = (float(x) for x in args.view.split(","))
     w, h = (float(x) for x in args.size.split(","))
     fig = plt.figure(figsize=(w, h), dpi=100)
-    ax = fig.add_subplot(111, projection="3d")
+    # the highlighted edges are drawn over the faces, also where faces hide them (matplotlib sorts
+    # whole collections by depth, so a junction inside a closed surface would vanish)
+    ax = fig.add_subplot(111, projection="3d", computed_zorder=False)
     ax.view_init(elev=elev, azim=azim)
     eye = view_direction(elev, azim)
 
@@ -214,9 +216,9 @@ def main(argv):
         if not args.no_highlight:
             boundary, nonmanifold = edge_classes(tris)
             if boundary:
-                ax.add_collection3d(Line3DCollection([verts[list(e)] for e in boundary], colors="red", linewidths=1.2))
+                ax.add_collection3d(Line3DCollection([verts[list(e)] for e in boundary], colors="red", linewidths=1.2, zorder=3))
             if nonmanifold:
-                ax.add_collection3d(Line3DCollection([verts[list(e)] for e in nonmanifold], colors="blue", linewidths=1.5))
+                ax.add_collection3d(Line3DCollection([verts[list(e)] for e in nonmanifold], colors="blue", linewidths=2.0, zorder=4))
     else:
         if args.color == "normal" and normals is not None:
             ln = np.linalg.norm(normals, axis=1)

@@ -15,6 +15,13 @@
 //                0.35% and a mean distance to the surface of about 0.16% of the diagonal).
 //   tori8        eight disjoint tori of different radii and orientations on a 2x2x2 grid, 4750
 //                points uniform by area on each (38000); the true surface is analytic.
+//   mannequin    25000 points uniform by area on meshes/mannequin-devil.off (open: one boundary
+//                loop), which is the true surface.
+//   sheet        an open wavy sheet z = 0.1 sin(2x) cos(2y) over [-1, 1]^2 with a round hole of
+//                radius 0.3, 6000 points at random (two boundary loops); analytic.
+//   saturn       a unit sphere (8000 points, Fibonacci spiral) and a flat ring from radius 1 to 1.8
+//                in its equatorial plane (4480 points at random): non-manifold along the equator;
+//                analytic.
 //
 // Methods; the seconds and the memory are those from the points to the method's own output, a
 // CGAL::Surface_mesh or a soup of triangles; a soup then goes through repair_polygon_soup +
@@ -40,16 +47,20 @@
 //                                memory come from DIR/<cloud>_<name>.summary (key=value lines)
 //
 // Figures: seconds; peak resident growth during the run (MiB, heap trimmed before); vertices,
-// faces, components, boundary loops, Euler characteristic, genus (closed meshes only); distances
+// faces, components, boundary loops, non-manifold edges, Euler characteristic, genus (closed
+// manifold meshes only), all counted on the surface as written (the package's sheets welded along
+// their junctions: DS::weld_junctions); distances
 // in % of the cloud's bounding-box diagonal: from the points to the mesh (AABB tree) and from N
 // points sampled uniformly on the mesh to the points (kd-tree), mean and max; mean distance from
 // the mesh samples to the true surface and from N samples of the true surface to the mesh; the
 // share of triangles whose smallest angle is below 20 degrees; what the soup repair did (polygons
 // removed, non-manifold edges cut, vertices duplicated).
+#include "../../examples/DeformableSurface/example_clouds.h"
 #include "../../examples/DeformableSurface/example_support.h"
 #include "bench_support.h"
 
 #include <DeformableSurface/mesh_topology.h>
+#include <DeformableSurface/nonmanifold_junctions.h>
 #include <DeformableSurface/point_set_field_3.h>
 #include <DeformableSurface/tangential_flow_reconstruction.h>
 
@@ -184,28 +195,35 @@ Cloud make_kitten(const std::string& path)
   return cloud;
 }
 
-// bunny (noise = 0) and bunny_noisy (noise = 0.002 of the diagonal per coordinate).
-Cloud make_bunny(const std::string& path, const std::string& name, double noise, std::size_t samples)
+// points uniform by area on CGAL's mesh at `path` (the true surface)
+Cloud make_sampled_mesh(const std::string& path, const std::string& name, std::size_t points, std::size_t samples)
 {
   auto truth = std::make_shared<Mesh>();
   if(!CGAL::IO::read_polygon_mesh(path, *truth) || truth->is_empty())
     throw std::runtime_error("cannot read the mesh '" + path + "'");
   Cloud cloud;
   cloud.name = name;
-  cloud.truth = "bunny00.off";
-  cloud.points = ds_bench::sample_uniformly(*truth, 35947, 1);
+  cloud.truth = fs::path(path).filename().string();
+  cloud.points = ds_bench::sample_uniformly(*truth, points, 1);
   cloud.diagonal = bbox_diagonal(cloud.points);
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh> > >;
+  auto tree = std::make_shared<Tree>(faces(*truth).first, faces(*truth).second, *truth);
+  tree->accelerate_distance_queries();
+  cloud.true_distance = [truth, tree](const Point& p) { return std::sqrt(tree->squared_distance(p)); };
+  cloud.true_samples = ds_bench::sample_uniformly(*truth, samples, 5);
+  return cloud;
+}
+
+// bunny (noise = 0) and bunny_noisy (noise = 0.002 of the diagonal per coordinate).
+Cloud make_bunny(const std::string& path, const std::string& name, double noise, std::size_t samples)
+{
+  Cloud cloud = make_sampled_mesh(path, name, 35947, samples);
   if(noise > 0) {
     std::mt19937 rng(2);
     std::normal_distribution<double> gauss(0, noise * cloud.diagonal);
     for(Point& p : cloud.points)
       p = Point(p.x() + gauss(rng), p.y() + gauss(rng), p.z() + gauss(rng));
   }
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<Mesh> > >;
-  auto tree = std::make_shared<Tree>(faces(*truth).first, faces(*truth).second, *truth);
-  tree->accelerate_distance_queries();
-  cloud.true_distance = [truth, tree](const Point& p) { return std::sqrt(tree->squared_distance(p)); };
-  cloud.true_samples = ds_bench::sample_uniformly(*truth, samples, 5);
   return cloud;
 }
 
@@ -233,6 +251,50 @@ Cloud make_tori8(std::size_t samples)
   std::mt19937 rng_truth(5);
   for(std::size_t i = 0; i < samples; ++i)
     cloud.true_samples.push_back((*tori)[which(rng_truth)].sample(rng_truth));
+  return cloud;
+}
+
+// the wavy sheet with a hole (ds_example::sheet_with_hole_cloud): the distance to it is the
+// vertical one inside its domain (slopes below 0.2: within 2% of the true distance), combined with
+// the distance to the domain outside it
+Cloud make_sheet(std::size_t samples)
+{
+  Cloud cloud;
+  cloud.name = "sheet";
+  cloud.truth = "analytic sheet with a hole";
+  cloud.points = ds_example::sheet_with_hole_cloud<Point>();
+  cloud.diagonal = bbox_diagonal(cloud.points);
+  const auto height = [](double x, double y) { return 0.1 * std::sin(2 * x) * std::cos(2 * y); };
+  cloud.true_distance = [height](const Point& p) {
+    double x = (std::max)(-1.0, (std::min)(1.0, p.x())), y = (std::max)(-1.0, (std::min)(1.0, p.y()));
+    const double r = std::hypot(x, y);
+    if(r < 0.3) { // into the hole: its rim
+      x = r > 0 ? 0.3 * x / r : 0.3;
+      y = r > 0 ? 0.3 * y / r : 0;
+    }
+    return std::sqrt(CGAL::square(p.x() - x) + CGAL::square(p.y() - y) + CGAL::square(p.z() - height(x, y)));
+  };
+  cloud.true_samples = ds_example::sheet_with_hole_cloud<Point>(samples, 0.3, 5);
+  return cloud;
+}
+
+// the sphere and its ring (ds_example::saturn_cloud)
+Cloud make_saturn(std::size_t samples)
+{
+  Cloud cloud;
+  cloud.name = "saturn";
+  cloud.truth = "analytic sphere + ring";
+  cloud.points = ds_example::saturn_cloud<Point>();
+  cloud.diagonal = bbox_diagonal(cloud.points);
+  cloud.true_distance = [](const Point& p) {
+    const double sphere = std::abs(std::sqrt(CGAL::to_double((p - CGAL::ORIGIN).squared_length())) - 1);
+    const double r = std::hypot(p.x(), p.y());
+    const double ring = std::hypot(r - (std::max)(1.0, (std::min)(1.8, r)), p.z());
+    return (std::min)(sphere, ring);
+  };
+  // the truth sampled by area: the sphere (4 pi) and the ring (pi (1.8^2 - 1))
+  const std::size_t on_sphere = std::size_t(double(samples) * 4 / (4 + 1.8 * 1.8 - 1));
+  cloud.true_samples = ds_example::saturn_cloud<Point>(on_sphere, 1.8, 5);
   return cloud;
 }
 
@@ -291,6 +353,7 @@ struct Reconstruction
 {
   std::string method;
   Mesh mesh;
+  std::vector<DS::Junction_curve<Mesh::Vertex_index> > junctions; // the package's sheets meet there
   std::vector<Point> soup_points;    // a soup output, turned into `mesh` after the timing
   std::vector<Polygon> soup_polygons;
   double seconds = nan;
@@ -345,14 +408,17 @@ Reconstruction measure(const std::string& method, const Run& run)
 
 // The package, default parameters, stopped by its visitor after `time_limit` seconds; returns its
 // status as a note.
-std::string run_tangential_flow(const std::vector<Point>& points, Mesh& mesh, bool parallel, double time_limit)
+std::string run_tangential_flow(const std::vector<Point>& points, Reconstruction& r, bool parallel, double time_limit)
 {
   const double t0 = ds_bench::now_seconds();
   const auto in_time = [t0, time_limit](const DS::Step_report&) { return ds_bench::now_seconds() - t0 < time_limit; };
-  const auto np = CGAL::parameters::visitor(in_time);
-  const DS::Tangential_flow_status s = parallel
-                                         ? DS::reconstruct_by_tangential_flow<CGAL::Parallel_tag>(points, mesh, np)
-                                         : DS::reconstruct_by_tangential_flow<CGAL::Sequential_tag>(points, mesh, np);
+  auto run = [&](auto tag) {
+    DS::Tangential_flow_reconstruction_3<Mesh, decltype(tag)> flow(points, r.mesh);
+    const DS::Tangential_flow_status status = flow.run(in_time);
+    r.junctions = flow.junctions();
+    return status;
+  };
+  const DS::Tangential_flow_status s = parallel ? run(CGAL::Parallel_tag()) : run(CGAL::Sequential_tag());
   std::ostringstream os;
   os << "iterations=" << s.iterations << " seeds=" << s.seeds << " unvisited=" << s.unvisited_points
      << " converged=" << (s.converged ? "yes" : "no");
@@ -479,7 +545,13 @@ std::string cell(double v, int digits = -1)
 template <class Field>
 void add_row(ds_bench::Table& table, const Cloud& cloud, const Field& field, const Reconstruction& r, std::size_t samples)
 {
-  const DS::Mesh_topology t = DS::mesh_topology(r.mesh);
+  // the topology of the surface as written: sheets welded along their junctions
+  std::vector<Point> welded_points;
+  std::vector<std::vector<std::size_t> > welded_faces;
+  DS::weld_junctions(r.mesh, r.junctions, welded_points, welded_faces);
+  const DS::Soup_topology t = DS::polygon_soup_topology(welded_faces);
+  const bool closed_manifold = t.faces > 0 && t.boundary_loops == 0 && t.nonmanifold_edges == 0;
+  const long genus = (2 * long(t.components) - t.euler_characteristic) / 2;
   const double to_pct = 100.0 / cloud.diagonal;
   ds_bench::Distance_stats p2m, m2p, m2t, t2m;
   double small = nan;
@@ -491,9 +563,8 @@ void add_row(ds_bench::Table& table, const Cloud& cloud, const Field& field, con
     t2m = cloud.true_samples.empty() ? p2m : ds_bench::distances_to_mesh(cloud.true_samples, r.mesh);
     small = ds_bench::fraction_of_small_angles(r.mesh, 20.0);
   }
-  const bool has_faces = t.faces > 0;
   table.add(cloud.name, r.method, cell(r.seconds, 3), cell(r.mib, 1), t.vertices, t.faces, t.components, t.boundary_loops,
-            t.euler_characteristic, has_faces && t.is_closed() ? std::to_string(t.genus) : std::string("-"),
+            t.nonmanifold_edges, t.euler_characteristic, closed_manifold ? std::to_string(genus) : std::string("-"),
             cell(p2m.mean * to_pct, 4), cell(p2m.max * to_pct, 4), cell(m2p.mean * to_pct, 4), cell(m2p.max * to_pct, 4),
             cell(m2t.mean * to_pct, 4), cell(t2m.mean * to_pct, 4), cell(100 * small, 2),
             r.repair ? std::to_string(r.repair->removed_polygons) : std::string("-"),
@@ -526,7 +597,7 @@ void write_xyz(const std::string& path, const std::vector<Point>& points)
 
 int main(int argc, char** argv)
 {
-  const std::string all_clouds = "kitten,bunny,bunny_noisy,tori8";
+  const std::string all_clouds = "kitten,bunny,bunny_noisy,tori8,mannequin,sheet,saturn";
   ds_example::Command_line cl(
     "bench_reconstruction", "[options]",
     {{"clouds", "LIST", "comma-separated clouds among " + all_clouds, all_clouds},
@@ -550,15 +621,22 @@ int main(int argc, char** argv)
 
     std::vector<Cloud> clouds;
     for(const std::string& name : split(cl.get("clouds"), ',')) {
-      if(name != "kitten" && name != "bunny" && name != "bunny_noisy" && name != "tori8")
+      const std::vector<std::string> known = split(all_clouds, ',');
+      if(std::find(known.begin(), known.end(), name) == known.end())
         throw std::invalid_argument("unknown cloud '" + name + "' (known: " + all_clouds + ")");
       std::cerr << "cloud " << name << "\n";
       if(name == "kitten")
         clouds.push_back(make_kitten(ds_example::default_data("points_3/kitten.xyz")));
       else if(name == "bunny" || name == "bunny_noisy")
         clouds.push_back(make_bunny(ds_example::default_data("meshes/bunny00.off"), name, name == "bunny" ? 0.0 : 0.002, samples));
-      else
+      else if(name == "tori8")
         clouds.push_back(make_tori8(samples));
+      else if(name == "mannequin")
+        clouds.push_back(make_sampled_mesh(ds_example::default_data("meshes/mannequin-devil.off"), name, 25000, samples));
+      else if(name == "sheet")
+        clouds.push_back(make_sheet(samples));
+      else
+        clouds.push_back(make_saturn(samples));
     }
 
     if(!cl.get("export-clouds").empty()) {
@@ -576,7 +654,7 @@ int main(int argc, char** argv)
       fs::create_directories(cl.get("write-meshes"));
 
     ds_bench::Table table({"cloud", "method", "seconds", "peak_mib", "vertices", "faces", "components",
-                           "boundary_loops", "euler", "genus", "pts_to_mesh_mean_pct", "pts_to_mesh_max_pct",
+                           "boundary_loops", "nonmanifold_edges", "euler", "genus", "pts_to_mesh_mean_pct", "pts_to_mesh_max_pct",
                            "mesh_to_pts_mean_pct", "mesh_to_pts_max_pct", "mesh_to_true_mean_pct",
                            "true_to_mesh_mean_pct", "min_angle_below_20_pct", "soup_removed_polygons",
                            "soup_nonmanifold_edges", "soup_duplicated_vertices", "notes"});
@@ -591,7 +669,7 @@ int main(int argc, char** argv)
       const std::vector<Point>& pts = cloud.points;
       for(bool parallel : {false, true})
         results.push_back(measure(parallel ? "ds_tangential_flow_par" : "ds_tangential_flow_seq", [&](Reconstruction& r) {
-          r.notes = run_tangential_flow(pts, r.mesh, parallel, time_limit);
+          r.notes = run_tangential_flow(pts, r, parallel, time_limit);
         }));
       results.push_back(measure("cgal_advancing_front", [&](Reconstruction& r) { run_advancing_front(pts, r); }));
       results.push_back(measure("cgal_scale_space", [&](Reconstruction& r) { run_scale_space(pts, r); }));
@@ -605,8 +683,7 @@ int main(int argc, char** argv)
                   << r.mesh.number_of_faces() << " faces" << (r.failed ? " (" + r.notes + ")" : "") << "\n";
         add_row(table, cloud, field, r, samples);
         if(!cl.get("write-meshes").empty() && !r.failed)
-          CGAL::IO::write_polygon_mesh(cl.get("write-meshes") + "/" + cloud.name + "_" + r.method + ".off", r.mesh,
-                                       CGAL::parameters::stream_precision(17));
+          DS::write_nonmanifold_soup(cl.get("write-meshes") + "/" + cloud.name + "_" + r.method + ".off", r.mesh, r.junctions);
       }
     }
     cloud_table.print(std::cout, "clouds (distances in % of the bounding-box diagonal)");

@@ -2,3 +2,4 @@
 ds_add_program(point_set_tangent_planes)
 ds_add_program(subdivide_mesh)
 ds_add_program(reconstruct_point_cloud)
+ds_add_program(reconstruct_open_and_nonmanifold)

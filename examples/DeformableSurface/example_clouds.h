@@ -2,11 +2,18 @@
 #ifndef DS_EXAMPLE_CLOUDS_H
 #define DS_EXAMPLE_CLOUDS_H
 
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/IO/read_points.h>
+#include <CGAL/Surface_mesh.h>
 #include <CGAL/number_type_config.h>
 
 #include <cmath>
 #include <cstddef>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace ds_example {
@@ -75,6 +82,26 @@ std::vector<Point> sphere_and_tangent_strip_cloud(std::size_t sphere_points = 80
   for(std::size_t n = 0; n < strip_points; ++n)
     pts.emplace_back(x(g), y(g), 1.0);
   return pts;
+}
+
+// the points of a point file (.xyz, .ply, ...), or the vertices of an .off mesh file
+template <class Point>
+std::vector<Point> read_point_cloud(const std::string& input)
+{
+  if(!std::ifstream(input))
+    throw std::runtime_error("cannot open '" + input + "'");
+  std::vector<Point> points;
+  const std::string::size_type dot = input.find_last_of('.');
+  if(dot != std::string::npos && input.substr(dot + 1) == "off") {
+    CGAL::Surface_mesh<Point> m;
+    if(CGAL::IO::read_polygon_mesh(input, m))
+      points.assign(m.points().begin(), m.points().end());
+  } else {
+    CGAL::IO::read_points(input, std::back_inserter(points));
+  }
+  if(points.empty())
+    throw std::runtime_error("cannot read points from '" + input + "'");
+  return points;
 }
 
 } // namespace ds_example

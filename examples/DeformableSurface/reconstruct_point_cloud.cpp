@@ -8,6 +8,7 @@
 // each object of the data becomes one component. No normals are needed. Open surfaces keep their
 // borders; sheets that meet another surface are attached to it, and the output is the welded,
 // possibly non-manifold surface (counted as written). Default: CGAL's kitten.
+#include "example_clouds.h"
 #include "example_support.h"
 
 #include <DeformableSurface/nonmanifold_junctions.h>
@@ -16,7 +17,6 @@
 #include <DeformableSurface/visitor.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/IO/read_points.h>
 #include <CGAL/Surface_mesh.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -34,28 +34,6 @@ namespace DS = CGAL::Deformable_surface;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
 using Mesh = CGAL::Surface_mesh<Point>;
-
-namespace {
-
-// the points of a point file, or the vertices of a mesh file
-std::vector<Point> read_input(const std::string& input)
-{
-  if(!std::ifstream(input))
-    throw std::runtime_error("cannot open '" + input + "'");
-  std::vector<Point> points;
-  if(ds_example::extension(input) == "off") {
-    Mesh m;
-    if(CGAL::IO::read_polygon_mesh(input, m))
-      points.assign(m.points().begin(), m.points().end());
-  } else {
-    CGAL::IO::read_points(input, std::back_inserter(points));
-  }
-  if(points.empty())
-    throw std::runtime_error("cannot read points from '" + input + "'");
-  return points;
-}
-
-} // namespace
 
 int main(int argc, char** argv)
 {
@@ -94,7 +72,7 @@ int main(int argc, char** argv)
     if(!(edge_factor > 0) || !(velocity > 0))
       throw std::invalid_argument("--edge-length and --velocity must be positive");
 
-    const std::vector<Point> points = read_input(input);
+    const std::vector<Point> points = ds_example::read_point_cloud<Point>(input);
     std::cerr << "read " << points.size() << " points from " << input << '\n';
 
 #ifdef CGAL_LINKED_WITH_TBB

@@ -24,7 +24,7 @@ namespace CGAL {
 namespace Deformable_surface {
 
 /*!
-  \ingroup PkgDeformableSurfaceOperators
+  \ingroup PkgDeformableSurfaceNonManifold
 
   A junction curve of a non-manifold surface that is stored as manifold sheets (a halfedge
   structure such as `CGAL::Surface_mesh` holds manifold meshes only). `sheet[i]` and `model[i]`
@@ -42,7 +42,7 @@ struct Junction_curve
 };
 
 /*!
-  \ingroup PkgDeformableSurfaceOperators
+  \ingroup PkgDeformableSurfaceNonManifold
 
   The topology of a polygon soup, manifold or not: its edges are the sides of its polygons, shared
   by index.
@@ -59,6 +59,7 @@ struct Soup_topology
   long euler_characteristic = 0;      ///< `V - E + F`
 };
 
+/// \cond SKIP_IN_MANUAL
 namespace internal {
 
 struct Union_find
@@ -75,9 +76,10 @@ struct Union_find
 };
 
 } // namespace internal
+/// \endcond
 
 /*!
-  \ingroup PkgDeformableSurfaceOperators
+  \ingroup PkgDeformableSurfaceNonManifold
 
   Computes the `Soup_topology` of the polygons `polygons` (ranges of point indices) in
   `O(n log n)`. A polygon with a repeated or missing index is not a valid face.
@@ -145,7 +147,7 @@ Soup_topology polygon_soup_topology(const PolygonRange& polygons)
 }
 
 /*!
-  \ingroup PkgDeformableSurfaceOperators
+  \ingroup PkgDeformableSurfaceNonManifold
 
   Welds the sheets of `tm` along the junction curves `junctions` into a triangle soup: one point
   per vertex of `tm`, except that the coincident vertices of a junction (and every vertex
@@ -209,7 +211,7 @@ void weld_junctions(const FaceGraph& tm, const JunctionRange& junctions, std::ve
 }
 
 /*!
-  \ingroup PkgDeformableSurfaceOperators
+  \ingroup PkgDeformableSurfaceNonManifold
 
   Writes the sheets of `tm` welded along `junctions` (`weld_junctions()`) to `filename`, in the
   format its extension names (OFF, PLY, OBJ, STL, VTP...: `CGAL::IO::write_polygon_soup()`), so

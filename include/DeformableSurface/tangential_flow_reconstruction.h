@@ -82,7 +82,7 @@ enum class Front_state : unsigned char
   ACTIVE,        ///< moves along its tangential normal
   COLLIDED,      ///< stopped by a collision with another front, waiting to be stitched
   STALLED,       ///< stopped because its tangential normal or its tangent plane was lost: on the border of an open object
-  NON_MANIFOLD,  ///< a junction vertex of a non-manifold surface (not produced by this release: transverse vertex-face collisions are recorded by `non_manifold_vertices()` and stop the vertex as `COLLIDED`)
+  NON_MANIFOLD,  ///< stopped by a transverse face of another part of the surface: a vertex of a sheet that is attached there (a junction) when the deformation stops
   INTERIOR       ///< not on the boundary (any more)
 };
 
@@ -156,7 +156,18 @@ using Default_tangential_speed = Stopped_curvature_speed<Unit_field<typename Tan
   back onto the data border: along the outward direction of the data there (from the centroid of
   its `2 k` nearest points to it, in their plane) to the outermost of those points, four times as
   the neighbours change, then onto their tangent plane; the faces around the border are relaxed
-  with the border fixed.
+  with the border fixed. Then the chains of non-manifold vertices (section 3.2 of the paper: runs of
+  boundary vertices within the collision distance of a transverse face of another part of the
+  mesh, where that surface goes on at both sides of the sheet and the data behind the chain has
+  the sheet's tangent plane) are attached to the surface they meet by vertex snapping: the surface
+  vertex closest to the first chain vertex's projection moves there; for each next chain vertex,
+  the closest vertex of the one-ring of the previous surface vertex moves to its projection when
+  that is within the one-ring's reach, else a chain vertex is inserted midway first. The chain
+  vertices take their surface vertices' positions; `junctions()` records the pairs, and
+  `weld_junctions()` / `write_nonmanifold_soup()` give the non-manifold surface. A non-manifold
+  vertex that is in no chain when the fronts stop is only collided (stitched and filled as such).
+  A front vertex that has moved less than `L / 4` in 32 steps (held between two nearly touching
+  surfaces) stops.
 
   Fronts of two seeds that meet with opposite orientations are reconciled by reversing the
   orientation of one of the two components first.
@@ -452,11 +463,21 @@ public:
     const Field& field = field_;
     auto distance = [&field](const Point_3& p) { return field.distance_to_surface(p); };
     auto project = [&field](const Point_3& p) { return field.project_onto_quadric(p); };
+    // the junctions are creases with corners (the paper's rule for non-manifold edges): their
+    // vertices keep their places, the new vertices on their edges go to the midpoints
+    std::vector<std::vector<Point_3> > corners;
+    for(const auto& curve : junctions_) {
+      corners.emplace_back();
+      for(vertex_descriptor v : curve.model)
+        corners.back().push_back(pos(v));
+    }
     const Fitting_refinement_report report = refine_by_fitting_error(
       tm_, distance,
       parameters::variance_threshold(variance_threshold_,
                                      parameters::refinement_mode(mode_, CGAL::parameters::number_of_iterations(levels)
                                                                           .projection_functor(project))));
+    for(std::size_t c = 0; c < junctions_.size(); ++c)
+      refine_junction(junctions_[c], corners[c]);
     status_.refinement_levels += report.levels;
     update_status();
     return report;
@@ -477,7 +498,8 @@ public:
   /// Whether `v` is a boundary vertex that still moves.
   bool is_active(vertex_descriptor v) const { return front_state(v) == Front_state::ACTIVE && is_border_vertex(v); }
   /// The vertices stopped by a vertex-face collision with a transverse interior face (non-manifold
-  /// candidates), in the order of detection; some may have been removed from the mesh since.
+  /// candidates), in the order of detection; some may have been removed from the mesh since, and
+  /// those in no junction chain were demoted to `Front_state::COLLIDED`.
   const std::vector<vertex_descriptor>& non_manifold_vertices() const { return non_manifold_; }
   /// The junction curves of the non-manifold surface (`run()` attaches them when the deformation
   /// stops): pairs of coincident vertices of two sheets of the mesh, welded by `weld_junctions()` and
@@ -1740,6 +1762,69 @@ private:
     }
     if(curve.sheet.size() >= 2)
       junctions_.push_back(std::move(curve));
+  }
+
+  // the vertex that a refinement put on the former edge (a, b): a common neighbour of a and b (the
+  // closest to their midpoint; on the border when `border`), or null when (a, b) is still an edge
+  vertex_descriptor edge_midpoint_vertex(vertex_descriptor a, vertex_descriptor b, bool border) const
+  {
+    if(halfedge(a, b, tm_).second)
+      return boost::graph_traits<TriangleMesh>::null_vertex();
+    std::vector<vertex_descriptor> around_b;
+    for(vertex_descriptor w : vertices_around_target(halfedge(b, tm_), tm_))
+      around_b.push_back(w);
+    std::sort(around_b.begin(), around_b.end());
+    const Point_3 mid = CGAL::midpoint(pos(a), pos(b));
+    vertex_descriptor best = boost::graph_traits<TriangleMesh>::null_vertex();
+    for(vertex_descriptor w : vertices_around_target(halfedge(a, tm_), tm_))
+      if(std::binary_search(around_b.begin(), around_b.end(), w) && (!border || is_border_vertex(w)) &&
+         (best == boost::graph_traits<TriangleMesh>::null_vertex() || len(pos(w) - mid) < len(pos(best) - mid)))
+        best = w;
+    return best;
+  }
+
+  // after a refinement: the junction vertices back at `corners`, the vertices that split its edges
+  // (on both sheets; an edge split on one sheet only is split on the other) paired at the midpoints
+  void refine_junction(Junction_curve<vertex_descriptor>& curve, const std::vector<Point_3>& corners)
+  {
+    Junction_curve<vertex_descriptor> refined;
+    refined.closed = curve.closed;
+    const std::size_t n = curve.sheet.size(), edges = curve.closed ? n : n - 1;
+    for(std::size_t i = 0; i < n; ++i) {
+      set_pos(curve.sheet[i], corners[i]);
+      set_pos(curve.model[i], corners[i]);
+    }
+    for(std::size_t i = 0; i < n; ++i) {
+      refined.sheet.push_back(curve.sheet[i]);
+      refined.model.push_back(curve.model[i]);
+      if(i >= edges)
+        continue;
+      const std::size_t j = (i + 1) % n;
+      vertex_descriptor a = edge_midpoint_vertex(curve.sheet[i], curve.sheet[j], true);
+      vertex_descriptor b = edge_midpoint_vertex(curve.model[i], curve.model[j], false);
+      if(a == boost::graph_traits<TriangleMesh>::null_vertex() && b == boost::graph_traits<TriangleMesh>::null_vertex())
+        continue;
+      const Point_3 mid = CGAL::midpoint(corners[i], corners[j]);
+      internal::No_edge_tags no_tags;
+      internal::No_split_observer no_observer;
+      auto split = [&](vertex_descriptor u, vertex_descriptor v) {
+        const halfedge_descriptor h =
+          internal::split_triangle_edge_at(tm_, get(CGAL::vertex_point, tm_), edge(halfedge(u, v, tm_).first, tm_), mid,
+                                           no_tags, no_observer, [](halfedge_descriptor, face_descriptor) {})
+            .first;
+        return target(h, tm_) == u || target(h, tm_) == v ? source(h, tm_) : target(h, tm_);
+      };
+      if(a == boost::graph_traits<TriangleMesh>::null_vertex())
+        a = split(curve.sheet[i], curve.sheet[j]);
+      if(b == boost::graph_traits<TriangleMesh>::null_vertex())
+        b = split(curve.model[i], curve.model[j]);
+      set_pos(a, mid);
+      set_pos(b, mid);
+      set_state(a, Front_state::NON_MANIFOLD);
+      refined.sheet.push_back(a);
+      refined.model.push_back(b);
+    }
+    curve = std::move(refined);
   }
 
   using Junction_chain = std::pair<std::vector<vertex_descriptor>, std::vector<Point_3> >;

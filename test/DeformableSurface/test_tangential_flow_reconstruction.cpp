@@ -380,6 +380,19 @@ TEST_CASE("a sphere with a ring on its equator gives one surface whose junction 
       }
   CHECK(worst_z < 0.5 * flow.target_edge_length());
   CHECK(worst_r < 0.03);
+
+  // a level of detail keeps the junction: its vertices stay, its split edges stay paired
+  const std::size_t before = status.nonmanifold_edges;
+  flow.refine(1);
+  CHECK(CGAL::is_valid_polygon_mesh(m));
+  CHECK(flow.status().components == 1);
+  CHECK(flow.status().boundary_loops == 1);
+  CHECK(flow.status().nonmanifold_edges >= before);
+  const auto& refined = flow.junctions().front();
+  CHECK(refined.closed);
+  REQUIRE(refined.sheet.size() == refined.model.size());
+  for(std::size_t i = 0; i < refined.sheet.size(); ++i)
+    CHECK(m.point(refined.sheet[i]) == m.point(refined.model[i]));
 }
 
 TEST_CASE("a plane strip touching a sphere tangentially is not a junction", "[tangential_flow]")
