@@ -1517,6 +1517,7 @@ private:
     for(face_descriptor f : patch)
       for(vertex_descriptor v : vertices_around_face(halfedge(f, tm_), tm_))
         set_pos(v, field_.project_onto_quadric(pos(v)));
+    field_.mark_visited_near(patch, tm_, FT(visited_)); // (no seed starts under the patch)
     return true;
   }
 

@@ -309,7 +309,7 @@ TEST_CASE("a hemisphere gives one open component whose border lies on the rim", 
     }
   REQUIRE(n > 20);
   CHECK(sum / double(n) < 0.005);
-  CHECK(worst < 0.015);
+  CHECK(worst < 0.01); // every border vertex within 1% of the radius from the true rim
 }
 
 TEST_CASE("the fronts stop at the border of a hole in the data", "[tangential_flow]")
