@@ -1034,7 +1034,24 @@ private:
     // tunnel of the object (far apart in the mesh) make one; fronts crawling through a crease of
     // the data meet again a few edges away, and a handle there is spurious
     const int hops = mesh_distance(a, b, handle_hops);
-    return hops > 6 && (hops > handle_hops || on_loop(ha, b));
+    if(!(hops > 6 && (hops > handle_hops || on_loop(ha, b))))
+      return false;
+    // near the border of the data, the seam lies on the data (two fronts at the rim of a hole in
+    // the data would close off a bay of the hole)
+    bool at_border = true; // (both fronts)
+    for(halfedge_descriptor h : {ha, hb}) {
+      bool stalled = false;
+      for(vertex_descriptor x : {source(h, tm_), target(h, tm_), target(next(h, tm_), tm_)})
+        stalled = stalled || front_state(x) == Front_state::STALLED;
+      at_border = at_border && stalled;
+    }
+    if(!at_border)
+      return true;
+    // (the data is off the seam's midpoint along the normal where the seam crosses a concave
+    // part, beside it where the seam crosses a hole)
+    const Point_3 mid = CGAL::midpoint(pos(a), pos(b));
+    const Vector_3 offset = field_.point(field_.nearest_point(mid)) - mid;
+    return len(offset - CGAL::to_double(offset * na) * na) <= 0.6 * L_;
   }
 
   // whether b is on the border loop of h
@@ -1283,7 +1300,34 @@ private:
     set_state(w, Front_state::COLLIDED);
     std::vector<vertex_descriptor> seam = {w};
     zip(seam);
+    fill_pockets({w, a_prev, a_next, b_prev, b_next});
     return true;
+  }
+
+  // a weld inside one loop can cut off a pocket between two places where the fronts met: a loop of
+  // 4 to 16 vertices, shorter than 16 L, whose ears are too open to zip; its fronts, left to move
+  // into each other, fold over. It is filled at once when it closes a hole on the data.
+  void fill_pockets(const std::array<vertex_descriptor, 5>& around)
+  {
+    for(vertex_descriptor v : around) {
+      if(is_dead(v))
+        continue;
+      const halfedge_descriptor h = border_in(v);
+      if(h == boost::graph_traits<TriangleMesh>::null_halfedge())
+        continue;
+      const std::size_t n = loop_size(h, 17);
+      if(n < 4 || n > 16)
+        continue;
+      double length = 0;
+      bool moving = true; // (a border of the data or a junction stays open)
+      for(halfedge_descriptor g : halfedges_around_face(h, tm_)) {
+        length += dist(source(g, tm_), target(g, tm_));
+        moving = moving && front_state(target(g, tm_)) != Front_state::STALLED &&
+                 front_state(target(g, tm_)) != Front_state::NON_MANIFOLD;
+      }
+      if(moving && length < 16 * L_ && closes_hole(h) && fill_hole(h))
+        ++status_.filled_holes;
+    }
   }
 
   // whether the triangle (p, q, r) lies on the data: a data point near its centroid (a triangle that
@@ -1524,7 +1568,8 @@ private:
   // ---------------------------------------------------------------- non-manifold junctions
   // the closest point to the boundary vertex a on a face transverse to a's sheet (normals at more
   // than 60 degrees) and not adjacent to a (no vertex within six rings of it), within `reach`
-  bool transverse_target(vertex_descriptor a, double reach, Point_3& closest)
+  // (`strict` false: any such face, for a vertex in a short gap of a chain)
+  bool transverse_target(vertex_descriptor a, double reach, Point_3& closest, bool strict = true)
   {
     // the sheet's normal from the faces within two rings (the faces at a front that stopped can
     // be ruffled)
@@ -1567,14 +1612,14 @@ private:
         on_border = on_border || is_border_vertex(x);
       const Vector_3 nf = face_normal(f);
       const double lf = len(nf);
-      if(adjacent || on_border || !(lf > 0) || std::abs(CGAL::to_double(nf * na)) / lf >= 0.5)
+      if(adjacent || on_border || !(lf > 0) || (strict && std::abs(CGAL::to_double(nf * na)) / lf >= 0.5))
         continue;
       best = d;
       closest = c;
       found = true;
     }
-    if(!found)
-      return false;
+    if(!found || !strict)
+      return found;
     // the sheet is on data of its own: into the sheet from a, the tangent plane of the data is the
     // sheet's (a fold of a front between two close surfaces is not)
     Vector_3 inward = CGAL::NULL_VECTOR;
@@ -1597,9 +1642,6 @@ private:
       return any;
     };
     const bool both_sides = model_near(closest + 1.5 * L_ * na) && model_near(closest - 1.5 * L_ * na);
-#ifdef DS_DEBUG_JUNCTION
-    std::cerr << "jt a=" << pos(a) << " na=" << na << " t=" << closest << " both=" << both_sides << "\n";
-#endif
     return both_sides;
   }
 
@@ -1857,6 +1899,14 @@ private:
       std::vector<char> near(loop.size());
       for(std::size_t i = 0; i < loop.size(); ++i)
         near[i] = transverse_target(loop[i], collision_, targets[i]);
+      // gaps of one or two vertices between chain vertices belong to the chain (their sheet normal
+      // can be off where the front stopped unevenly)
+      const std::size_t n = loop.size();
+      if(std::count(near.begin(), near.end(), char(1)) >= 3)
+        for(std::size_t i = 0; i < n; ++i)
+          if(!near[i] && near[(i + n - 1) % n] && (near[(i + 1) % n] || (!near[(i + 1) % n] && near[(i + 2) % n])))
+            for(std::size_t k = i; !near[k % n]; ++k)
+              near[k % n] = transverse_target(loop[k % n], 2 * collision_, targets[k % n], false) ? 2 : 0;
       const auto off = std::find(near.begin(), near.end(), char(0));
       if(off == near.end()) {
         chains.emplace_back(loop, targets);

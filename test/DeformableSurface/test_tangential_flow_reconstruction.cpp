@@ -320,7 +320,8 @@ TEST_CASE("the fronts stop at the border of a hole in the data", "[tangential_fl
   Mesh m;
   const DS::Mesh_topology t = reconstruct_covering(pts, m);
   CHECK(t.components == 1);
-  CHECK(t.boundary_loops >= 2); // the sheet's border and the hole
+  CHECK(t.boundary_loops == 2); // the sheet's border and the hole
+  CHECK(t.euler_characteristic == 0);
   // nothing covers the hole (the border may stop up to an edge inside it)
   std::size_t inside = 0, outside = 0;
   for(auto f : m.faces()) {
@@ -332,6 +333,15 @@ TEST_CASE("the fronts stop at the border of a hole in the data", "[tangential_fl
   }
   CHECK(inside == 0);
   CHECK(outside == 0); // nor does the mesh spill over the sheet's border
+  // wherever the seed starts (two fronts that met at the rim of the hole used to leave a third loop)
+  for(unsigned seed = 1; seed <= 3; ++seed) {
+    Mesh other;
+    DS::reconstruct_by_tangential_flow(pts, other, CGAL::parameters::random_seed(seed));
+    const DS::Mesh_topology o = DS::mesh_topology(other);
+    CHECK(o.components == 1);
+    CHECK(o.boundary_loops == 2);
+    CHECK(o.euler_characteristic == 0);
+  }
 }
 
 TEST_CASE("a sphere with a ring on its equator gives one surface whose junction is the equator", "[tangential_flow]")
