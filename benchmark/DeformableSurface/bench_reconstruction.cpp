@@ -363,14 +363,15 @@ struct Reconstruction
   bool failed = false;
 };
 
-// Marks `r` failed with the message of `e` (commas become semicolons: the notes go to a CSV).
+// Marks `r` failed with the message of `e` (commas become semicolons and line breaks spaces: the
+// notes go to a table row and a CSV line).
 void fail(Reconstruction& r, const std::exception& e)
 {
   r.failed = true;
   r.mesh.clear(); // what was left is no result
   r.notes = std::string("failed: ") + e.what();
   for(char& c : r.notes)
-    c = c == ',' ? ';' : c;
+    c = c == ',' ? ';' : c == '\n' ? ' ' : c; // (one table row, one CSV line)
 }
 
 // Runs `run(r)` and fills in the time and the peak memory it added, then turns a soup output into
@@ -546,10 +547,7 @@ template <class Field>
 void add_row(ds_bench::Table& table, const Cloud& cloud, const Field& field, const Reconstruction& r, std::size_t samples)
 {
   // the topology of the surface as written: sheets welded along their junctions
-  std::vector<Point> welded_points;
-  std::vector<std::vector<std::size_t> > welded_faces;
-  DS::weld_junctions(r.mesh, r.junctions, welded_points, welded_faces);
-  const DS::Soup_topology t = DS::polygon_soup_topology(welded_faces);
+  const DS::Soup_topology t = DS::welded_topology(r.mesh, r.junctions);
   const bool closed_manifold = t.faces > 0 && t.boundary_loops == 0 && t.nonmanifold_edges == 0;
   const long genus = (2 * long(t.components) - t.euler_characteristic) / 2;
   const double to_pct = 100.0 / cloud.diagonal;

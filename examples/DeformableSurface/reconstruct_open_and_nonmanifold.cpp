@@ -50,10 +50,7 @@ void reconstruct(const std::string& name, const std::vector<Point>& points, cons
   if(!DS::write_nonmanifold_soup(output, mesh, flow.junctions()))
     throw std::runtime_error("cannot write '" + output + "'");
   std::cerr << "wrote " << output << '\n';
-  std::vector<Point> welded_points;
-  std::vector<std::vector<std::size_t> > welded_faces;
-  DS::weld_junctions(mesh, flow.junctions(), welded_points, welded_faces);
-  const DS::Soup_topology topology = DS::polygon_soup_topology(welded_faces);
+  const DS::Soup_topology topology = DS::welded_topology(mesh, flow.junctions());
   ds_example::summary(name + "_points", points.size());
   ds_example::summary(name + "_vertices", topology.vertices);
   ds_example::summary(name + "_faces", topology.faces);

@@ -110,10 +110,7 @@ int main(int argc, char** argv)
     if(!DS::write_nonmanifold_soup(output, mesh, junctions))
       throw std::runtime_error("cannot write '" + output + "'");
     std::cerr << "wrote " << output << '\n';
-    std::vector<Point> welded_points;
-    std::vector<std::vector<std::size_t> > welded_faces;
-    DS::weld_junctions(mesh, junctions, welded_points, welded_faces);
-    const DS::Soup_topology topology = DS::polygon_soup_topology(welded_faces);
+    const DS::Soup_topology topology = DS::welded_topology(mesh, junctions);
     ds_example::summary("points", points.size());
     ds_example::summary("vertices", topology.vertices);
     ds_example::summary("faces", topology.faces);

@@ -213,6 +213,22 @@ void weld_junctions(const FaceGraph& tm, const JunctionRange& junctions, std::ve
 /*!
   \ingroup PkgDeformableSurfaceNonManifold
 
+  The `Soup_topology` of the sheets of `tm` welded along `junctions` (`weld_junctions()`): the
+  topology of the surface that `write_nonmanifold_soup()` writes.
+*/
+template <class FaceGraph, class JunctionRange>
+Soup_topology welded_topology(const FaceGraph& tm, const JunctionRange& junctions)
+{
+  using Point = typename boost::property_traits<typename boost::property_map<FaceGraph, CGAL::vertex_point_t>::const_type>::value_type;
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  weld_junctions(tm, junctions, points, polygons);
+  return polygon_soup_topology(polygons);
+}
+
+/*!
+  \ingroup PkgDeformableSurfaceNonManifold
+
   Writes the sheets of `tm` welded along `junctions` (`weld_junctions()`) to `filename`, in the
   format its extension names (OFF, PLY, OBJ, STL, VTP...: `CGAL::IO::write_polygon_soup()`), so
   the file holds the true non-manifold surface. Returns whether the file was written.

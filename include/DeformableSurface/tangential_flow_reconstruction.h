@@ -2067,11 +2067,7 @@ private:
       status_.boundary_loops = t.boundary_loops;
       status_.nonmanifold_edges = 0;
     } else if(topology) {
-      // counted on the welded surface
-      std::vector<Point_3> points;
-      std::vector<std::vector<std::size_t> > polygons;
-      weld_junctions(tm_, junctions_, points, polygons);
-      const Soup_topology t = polygon_soup_topology(polygons);
+      const Soup_topology t = welded_topology(tm_, junctions_); // counted on the welded surface
       status_.components = t.components;
       status_.boundary_loops = t.boundary_loops;
       status_.nonmanifold_edges = t.nonmanifold_edges;

@@ -72,6 +72,10 @@ TEST_CASE("three fins welded along their hinge make one surface with non-manifol
   CHECK(t.boundary_loops == 1);
   CHECK(t.boundary_edges == std::size_t(3 * 3 * n));
   CHECK(t.euler_characteristic == 1); // three discs (3) glued along a path: 2 (n + 1) vertices and 2 n edges fewer
+  const DS::Soup_topology w = DS::welded_topology(m, junctions);
+  CHECK(w.components == t.components);
+  CHECK(w.nonmanifold_edges == t.nonmanifold_edges);
+  CHECK(w.vertices == t.vertices);
   // every non-manifold edge lies on the hinge
   {
     std::map<std::pair<std::size_t, std::size_t>, int> count;
