@@ -1,11 +1,17 @@
-// Shared plumbing of the examples: command-line options, the key=value summary, a timer.
+// Shared plumbing of the examples: command-line options, the key=value summary, a timer, a limit
+// on the threads.
 #ifndef DS_EXAMPLE_SUPPORT_H
 #define DS_EXAMPLE_SUPPORT_H
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
 
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -118,6 +124,27 @@ public:
 
 private:
   std::chrono::steady_clock::time_point start_;
+};
+
+/// While it lives, TBB runs at most `threads` threads (0: all cores; `--threads`). Throws
+/// std::invalid_argument when `threads` is negative.
+class Thread_limit
+{
+public:
+  explicit Thread_limit(int threads)
+  {
+    if(threads < 0)
+      throw std::invalid_argument("--threads must be at least 0");
+#ifdef CGAL_LINKED_WITH_TBB
+    if(threads > 0)
+      limit_.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, std::size_t(threads)));
+#endif
+  }
+
+private:
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::global_control> limit_;
+#endif
 };
 
 /// Prints `key=value` on stdout (the summary that scripts read).

@@ -18,14 +18,9 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/global_control.h>
-#endif
-
 #include <cstdlib>
 #include <functional>
 #include <iostream>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -77,14 +72,8 @@ int main(int argc, char** argv)
       return EXIT_SUCCESS;
     const std::string directory = cl.positional(0, ".");
     const int threads = cl.get_as<int>("threads");
+    const ds_example::Thread_limit limit(threads); // (for the whole run)
     const unsigned random_seed = cl.get_as<unsigned>("random-seed");
-    if(threads < 0)
-      throw std::invalid_argument("--threads must be at least 0");
-#ifdef CGAL_LINKED_WITH_TBB
-    std::unique_ptr<tbb::global_control> limit;
-    if(threads > 0)
-      limit.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, std::size_t(threads)));
-#endif
     const std::vector<Point> saturn =
       cl.get("saturn").empty() ? ds_example::saturn_cloud<Point>() : ds_example::read_point_cloud<Point>(cl.get("saturn"));
     const std::vector<Point> sheet = cl.get("sheet").empty() ? ds_example::sheet_with_hole_cloud<Point>()

@@ -19,15 +19,10 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/global_control.h>
-#endif
-
 #include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <iostream>
-#include <memory>
 #include <vector>
 
 namespace DS = CGAL::Deformable_surface;
@@ -55,6 +50,7 @@ int main(int argc, char** argv)
     const std::size_t k = cl.get_as<std::size_t>("neighbors");
     const double velocity = cl.get_as<double>("velocity");
     const int threads = cl.get_as<int>("threads");
+    const ds_example::Thread_limit limit(threads); // (for the whole run)
     const unsigned levels = cl.get_as<unsigned>("refine");
     const std::string mode_name = cl.get("refine-mode");
     const std::size_t seeds = cl.get_as<std::size_t>("seeds");
@@ -67,19 +63,12 @@ int main(int argc, char** argv)
       mode = DS::Refinement_mode::ADAPTIVE;
     else if(mode_name != "auto")
       throw std::invalid_argument("unknown --refine-mode '" + mode_name + "' (auto, global, adaptive)");
-    if(threads < 0)
-      throw std::invalid_argument("--threads must be at least 0");
     if(!(edge_factor > 0) || !(velocity > 0))
       throw std::invalid_argument("--edge-length and --velocity must be positive");
 
     const std::vector<Point> points = ds_example::read_point_cloud<Point>(input);
     std::cerr << "read " << points.size() << " points from " << input << '\n';
 
-#ifdef CGAL_LINKED_WITH_TBB
-    std::unique_ptr<tbb::global_control> limit;
-    if(threads > 0)
-      limit.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, std::size_t(threads)));
-#endif
     // the edge length and the velocity are given relative to the point spacing
     const double spacing =
       CGAL::to_double(DS::Point_set_field_3<K, CGAL::Sequential_tag>(points, DS::parameters::number_of_neighbors(k))
