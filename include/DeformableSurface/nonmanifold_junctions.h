@@ -152,7 +152,8 @@ Soup_topology polygon_soup_topology(const PolygonRange& polygons)
   Welds the sheets of `tm` along the junction curves `junctions` into a triangle soup: one point
   per vertex of `tm`, except that the coincident vertices of a junction (and every vertex
   coincident with those, transitively: three sheets can meet along one curve) share one point,
-  at the mean of their positions. Isolated vertices are left out.
+  at the mean of their positions. Isolated vertices are left out, and so are junction pairs with a
+  vertex that is isolated or no longer in `tm`. `points` and `polygons` are replaced.
 
   \tparam FaceGraph a model of `FaceGraph` whose vertex point map gives the positions.
   \tparam JunctionRange a range of `Junction_curve<boost::graph_traits<FaceGraph>::vertex_descriptor>`.

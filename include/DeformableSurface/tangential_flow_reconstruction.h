@@ -1693,9 +1693,12 @@ private:
   }
 
   // splits the sheet's border edge (a, b) at its midpoint; the new vertex is a junction vertex
+  // (null when a and b are no edge)
   vertex_descriptor split_border_edge(vertex_descriptor a, vertex_descriptor b)
   {
     const auto ab = halfedge(a, b, tm_);
+    if(!ab.second)
+      return boost::graph_traits<TriangleMesh>::null_vertex();
     const Point_3 mid = CGAL::midpoint(pos(a), pos(b));
     internal::No_edge_tags no_tags;
     internal::No_split_observer no_observer;
@@ -1778,6 +1781,8 @@ private:
       if(dist(chain[i - 1], chain[i]) < 0.25 * L_)
         break; // no way along the model: the junction ends here
       const vertex_descriptor m = split_border_edge(chain[i - 1], chain[i]);
+      if(m == boost::graph_traits<TriangleMesh>::null_vertex())
+        break;
       chain.insert(chain.begin() + std::ptrdiff_t(i), m);
       targets.insert(targets.begin() + std::ptrdiff_t(i), closest_near(curve.model.back(), pos(m)));
     }
@@ -1794,6 +1799,8 @@ private:
         if(dist(c, curve.sheet.front()) < 0.25 * L_)
           break;
         const vertex_descriptor m = split_border_edge(c, curve.sheet.front());
+        if(m == boost::graph_traits<TriangleMesh>::null_vertex())
+          break;
         chain.push_back(m);
         near_sheet(m);
         const Point_3 t = closest_near(curve.model.back(), pos(m));
