@@ -2,6 +2,8 @@
 #ifndef DS_EXAMPLE_CLOUDS_H
 #define DS_EXAMPLE_CLOUDS_H
 
+#include "example_support.h"
+
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/IO/read_points.h>
 #include <CGAL/Surface_mesh.h>
@@ -91,8 +93,7 @@ std::vector<Point> read_point_cloud(const std::string& input)
   if(!std::ifstream(input))
     throw std::runtime_error("cannot open '" + input + "'");
   std::vector<Point> points;
-  const std::string::size_type dot = input.find_last_of('.');
-  if(dot != std::string::npos && input.substr(dot + 1) == "off") {
+  if(extension(input) == "off") {
     CGAL::Surface_mesh<Point> m;
     if(CGAL::IO::read_polygon_mesh(input, m))
       points.assign(m.points().begin(), m.points().end());

@@ -12,7 +12,6 @@
 #include <DeformableSurface/internal/parallel.h>
 #include <DeformableSurface/internal/spatial_hash.h>
 #include <DeformableSurface/mesh_relaxation.h>
-#include <DeformableSurface/mesh_topology.h>
 #include <DeformableSurface/named_parameters.h>
 #include <DeformableSurface/nonmanifold_junctions.h>
 #include <DeformableSurface/point_set_field_3.h>
@@ -696,6 +695,35 @@ private:
     return n;
   }
 
+  // splits the edge (u, v) at p, its two faces in two each; the new vertex, or null when (u, v) is
+  // no edge
+  vertex_descriptor split_edge_at(vertex_descriptor u, vertex_descriptor v, const Point_3& p)
+  {
+    const auto uv = halfedge(u, v, tm_);
+    if(!uv.second)
+      return boost::graph_traits<TriangleMesh>::null_vertex();
+    internal::No_edge_tags no_tags;
+    internal::No_split_observer no_observer;
+    const halfedge_descriptor h = internal::split_triangle_edge_at(tm_, get(CGAL::vertex_point, tm_), edge(uv.first, tm_), p, no_tags,
+                                                                   no_observer, [](halfedge_descriptor, face_descriptor) {})
+                                    .first;
+    return target(h, tm_) == u || target(h, tm_) == v ? source(h, tm_) : target(h, tm_);
+  }
+
+  // the faces around the vertices `vs`, sorted, each once
+  template <class VertexRange>
+  std::vector<face_descriptor> incident_faces(const VertexRange& vs) const
+  {
+    std::vector<face_descriptor> fs;
+    for(vertex_descriptor x : vs)
+      for(face_descriptor f : faces_around_target(halfedge(x, tm_), tm_))
+        if(f != boost::graph_traits<TriangleMesh>::null_face())
+          fs.push_back(f);
+    std::sort(fs.begin(), fs.end());
+    fs.erase(std::unique(fs.begin(), fs.end()), fs.end());
+    return fs;
+  }
+
   // ---------------------------------------------------------------- seeding
   face_descriptor place_seed(const Point_3& p, const Point_3& q, const Point_3& r)
   {
@@ -1111,12 +1139,7 @@ private:
         if(best_edge != boost::graph_traits<TriangleMesh>::null_halfedge()) {
           // split the boundary edge at its midpoint and weld to the new vertex
           const Point_3 mid = CGAL::midpoint(pos(source(best_edge, tm_)), pos(target(best_edge, tm_)));
-          internal::No_edge_tags no_tags;
-          internal::No_split_observer no_observer;
-          b = target(internal::split_triangle_edge_at(tm_, get(CGAL::vertex_point, tm_), edge(best_edge, tm_), mid, no_tags,
-                                                      no_observer, [](halfedge_descriptor, face_descriptor) {})
-                       .first,
-                     tm_);
+          b = split_edge_at(source(best_edge, tm_), target(best_edge, tm_), mid);
           set_state(b, Front_state::COLLIDED);
         }
         if(weld(a, b))
@@ -1574,26 +1597,15 @@ private:
     // the sheet's normal from the faces within two rings (the faces at a front that stopped can
     // be ruffled)
     Vector_3 na = CGAL::NULL_VECTOR;
-    std::vector<face_descriptor> sheet_faces;
-    for(vertex_descriptor x : mesh_ring(a, 2))
-      for(face_descriptor f : faces_around_target(halfedge(x, tm_), tm_))
-        if(f != boost::graph_traits<TriangleMesh>::null_face())
-          sheet_faces.push_back(f);
-    std::sort(sheet_faces.begin(), sheet_faces.end());
-    sheet_faces.erase(std::unique(sheet_faces.begin(), sheet_faces.end()), sheet_faces.end());
+    const std::vector<face_descriptor> sheet_faces = incident_faces(mesh_ring(a, 2));
     for(face_descriptor f : sheet_faces)
       na = na + face_normal(f);
     if(!(len(na) > 0))
       return false;
     na = na / len(na);
-    std::vector<face_descriptor> near_faces;
-    all_vertices_.for_each_near(pos(a), reach + max_len_, [&](vertex_descriptor w, double) {
-      for(face_descriptor f : faces_around_target(halfedge(w, tm_), tm_))
-        if(f != boost::graph_traits<TriangleMesh>::null_face())
-          near_faces.push_back(f);
-    });
-    std::sort(near_faces.begin(), near_faces.end());
-    near_faces.erase(std::unique(near_faces.begin(), near_faces.end()), near_faces.end());
+    std::vector<vertex_descriptor> near;
+    all_vertices_.for_each_near(pos(a), reach + max_len_, [&](vertex_descriptor w, double) { near.push_back(w); });
+    const std::vector<face_descriptor> near_faces = incident_faces(near);
     std::vector<vertex_descriptor> ring;
     double best = reach;
     bool found = false;
@@ -1657,16 +1669,13 @@ private:
   {
     Point_3 best = pos(s);
     double best_d = len(p - best);
-    for(vertex_descriptor w : mesh_ring(s, 1))
-      for(face_descriptor f : faces_around_target(halfedge(w, tm_), tm_)) {
-        if(f == boost::graph_traits<TriangleMesh>::null_face())
-          continue;
-        const Point_3 c = closest_on_face(f, p);
-        if(len(c - p) < best_d) {
-          best_d = len(c - p);
-          best = c;
-        }
+    for(face_descriptor f : incident_faces(mesh_ring(s, 1))) {
+      const Point_3 c = closest_on_face(f, p);
+      if(len(c - p) < best_d) {
+        best_d = len(c - p);
+        best = c;
       }
+    }
     return best;
   }
 
@@ -1696,17 +1705,9 @@ private:
   // (null when a and b are no edge)
   vertex_descriptor split_border_edge(vertex_descriptor a, vertex_descriptor b)
   {
-    const auto ab = halfedge(a, b, tm_);
-    if(!ab.second)
-      return boost::graph_traits<TriangleMesh>::null_vertex();
-    const Point_3 mid = CGAL::midpoint(pos(a), pos(b));
-    internal::No_edge_tags no_tags;
-    internal::No_split_observer no_observer;
-    const halfedge_descriptor h = internal::split_triangle_edge_at(tm_, get(CGAL::vertex_point, tm_), edge(ab.first, tm_), mid, no_tags,
-                                                                   no_observer, [](halfedge_descriptor, face_descriptor) {})
-                                    .first;
-    const vertex_descriptor m = target(h, tm_) == a || target(h, tm_) == b ? source(h, tm_) : target(h, tm_);
-    set_state(m, Front_state::NON_MANIFOLD);
+    const vertex_descriptor m = split_edge_at(a, b, CGAL::midpoint(pos(a), pos(b)));
+    if(m != boost::graph_traits<TriangleMesh>::null_vertex())
+      set_state(m, Front_state::NON_MANIFOLD);
     return m;
   }
 
@@ -1855,19 +1856,10 @@ private:
       if(a == boost::graph_traits<TriangleMesh>::null_vertex() && b == boost::graph_traits<TriangleMesh>::null_vertex())
         continue;
       const Point_3 mid = CGAL::midpoint(corners[i], corners[j]);
-      internal::No_edge_tags no_tags;
-      internal::No_split_observer no_observer;
-      auto split = [&](vertex_descriptor u, vertex_descriptor v) {
-        const halfedge_descriptor h =
-          internal::split_triangle_edge_at(tm_, get(CGAL::vertex_point, tm_), edge(halfedge(u, v, tm_).first, tm_), mid,
-                                           no_tags, no_observer, [](halfedge_descriptor, face_descriptor) {})
-            .first;
-        return target(h, tm_) == u || target(h, tm_) == v ? source(h, tm_) : target(h, tm_);
-      };
       if(a == boost::graph_traits<TriangleMesh>::null_vertex())
-        a = split(curve.sheet[i], curve.sheet[j]);
+        a = split_edge_at(curve.sheet[i], curve.sheet[j], mid);
       if(b == boost::graph_traits<TriangleMesh>::null_vertex())
-        b = split(curve.model[i], curve.model[j]);
+        b = split_edge_at(curve.model[i], curve.model[j], mid);
       set_pos(a, mid);
       set_pos(b, mid);
       set_state(a, Front_state::NON_MANIFOLD);
@@ -1910,10 +1902,15 @@ private:
       // can be off where the front stopped unevenly)
       const std::size_t n = loop.size();
       if(std::count(near.begin(), near.end(), char(1)) >= 3)
-        for(std::size_t i = 0; i < n; ++i)
-          if(!near[i] && near[(i + n - 1) % n] && (near[(i + 1) % n] || (!near[(i + 1) % n] && near[(i + 2) % n])))
-            for(std::size_t k = i; !near[k % n]; ++k)
-              near[k % n] = transverse_target(loop[k % n], 2 * collision_, targets[k % n], false) ? 2 : 0;
+        for(std::size_t i = 0; i < n; ++i) {
+          std::size_t gap = 0; // the run of vertices off the chain from i, after a chain vertex
+          while(near[(i + n - 1) % n] && gap < 3 && !near[(i + gap) % n])
+            ++gap;
+          if(gap == 0 || gap > 2 || near[(i + gap) % n] != 1)
+            continue;
+          for(std::size_t k = i; k < i + gap; ++k)
+            near[k % n] = transverse_target(loop[k % n], 2 * collision_, targets[k % n], false) ? 2 : 0;
+        }
       const auto off = std::find(near.begin(), near.end(), char(0));
       if(off == near.end()) {
         chains.emplace_back(loop, targets);
@@ -2068,12 +2065,7 @@ private:
     status_.unvisited_points = field_.size() - field_.number_of_visited() + isolated_;
     status_.time = time_;
     status_.junction_curves = junctions_.size();
-    if(topology && junctions_.empty()) {
-      const Mesh_topology t = mesh_topology(tm_);
-      status_.components = t.components;
-      status_.boundary_loops = t.boundary_loops;
-      status_.nonmanifold_edges = 0;
-    } else if(topology) {
+    if(topology) {
       const Soup_topology t = welded_topology(tm_, junctions_); // counted on the welded surface
       status_.components = t.components;
       status_.boundary_loops = t.boundary_loops;

@@ -1,3 +1,4 @@
+#include <DeformableSurface/mesh_topology.h>
 #include <DeformableSurface/tangential_flow_reconstruction.h>
 
 #include "test_helpers.h"
