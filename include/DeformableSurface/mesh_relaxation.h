@@ -17,6 +17,7 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <iterator>
@@ -66,7 +67,8 @@ double length_of(const Vector& v)
      else the midpoint; the edge is left when the vertex that `CGAL::Euler::collapse_edge()` would
      remove is constrained);
   3. every interior edge is flipped when that lowers `sum (valence - target)^2` over its four
-     vertices (target 6 inside, 4 on the border) and folds no face;
+     vertices (target 6 inside, 4 on the border) and folds no face (up to three rounds over the
+     region's edges, in the order of the edges);
   4. `number_of_relaxation_steps` rounds of tangential smoothing move every free vertex of the
      region towards the centroid of its neighbours, within its tangent plane (the normal component
      of the move is removed, so the shape is kept).
@@ -286,31 +288,45 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
     }
   }
 
-  // 3. flips for valence
+  // 3. flips for valence; the valences and the border marks of the vertices met are computed once
+  // and kept up to date (a flip changes four valences), since each candidate edge reads eight
   if(do_flip) {
-    auto target_valence = [&](vertex_descriptor v) { return CGAL::is_border(v, tm) ? 4 : 6; };
+    auto valence = get(CGAL::dynamic_vertex_property_t<int>(), tm); // 0: not known yet, else 1 + valence
+    auto border = get(CGAL::dynamic_vertex_property_t<bool>(), tm);
+    auto degree_of = [&](vertex_descriptor v) {
+      int d = get(valence, v);
+      if(d == 0) {
+        bool on_border = false;
+        for(halfedge_descriptor g : CGAL::halfedges_around_target(halfedge(v, tm), tm)) {
+          ++d;
+          on_border = on_border || is_border(g, tm);
+        }
+        put(border, v, on_border);
+        put(valence, v, ++d);
+      }
+      return d - 1;
+    };
     auto dev = [&](vertex_descriptor v, int delta) {
-      const int d = int(degree(v, tm)) + delta - target_valence(v);
+      const int d = degree_of(v) + delta - (get(border, v) ? 4 : 6);
       return d * d;
     };
+    auto add_to_valence = [&](vertex_descriptor v, int delta) { put(valence, v, get(valence, v) + delta); };
     for(int round = 0; round < 3; ++round) {
       std::size_t flipped = 0;
-      std::vector<edge_descriptor> es;
-      for(edge_descriptor e : region_edges())
-        if(!is_border(e, tm) && !internal::tag_of(locked, e))
-          es.push_back(e);
-      for(edge_descriptor e : es) {
+      for(edge_descriptor e : region_edges()) {
+        if(is_border(e, tm) || internal::tag_of(locked, e))
+          continue;
         const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
         const vertex_descriptor a = source(h, tm), b = target(h, tm);
         const vertex_descriptor c = target(next(h, tm), tm), d = target(next(o, tm), tm);
-        if(c == d || degree(a, tm) <= 3 || degree(b, tm) <= 3)
+        if(c == d || degree_of(a) <= 3 || degree_of(b) <= 3)
           continue;
-        if(halfedge(c, d, tm).second)
-          continue; // the flipped edge exists already
         const int before = dev(a, 0) + dev(b, 0) + dev(c, 0) + dev(d, 0);
         const int after = dev(a, -1) + dev(b, -1) + dev(c, 1) + dev(d, 1);
         if(after >= before)
           continue;
+        if(halfedge(c, d, tm).second)
+          continue; // the flipped edge exists already
         // no fold: the two new faces (c, d, b) and (d, c, a) keep the orientation of the old ones
         const Point &pa = get(vpm, a), &pb = get(vpm, b), &pc = get(vpm, c), &pd = get(vpm, d);
         const Vector n_old = face_normal(pa, pb, pc) + face_normal(pb, pa, pd);
@@ -320,6 +336,10 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
           continue;
         const bool region = get(in_region, face(h, tm)) || get(in_region, face(o, tm));
         CGAL::Euler::flip_edge(h, tm);
+        add_to_valence(a, -1);
+        add_to_valence(b, -1);
+        add_to_valence(c, 1);
+        add_to_valence(d, 1);
         put(in_region, face(h, tm), region);
         put(in_region, face(opposite(h, tm), tm), region);
         ++flipped;
