@@ -6,6 +6,7 @@
 /// Non-manifold surfaces kept as manifold sheets plus a junction record: the curves along which
 /// sheets meet, welding into a polygon soup, and the topology of such a soup.
 
+#include <CGAL/Dynamic_property_map.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -16,7 +17,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -94,9 +95,10 @@ Soup_topology polygon_soup_topology(const PolygonRange& polygons)
   std::vector<std::pair<std::size_t, std::size_t> > sides; // (edge key, polygon)
   std::vector<std::pair<std::size_t, std::size_t> > edge_ends;
   std::vector<std::size_t> used;
+  std::vector<std::size_t> ids, sorted; // (reused: one allocation, not two per polygon)
   for(const auto& polygon : polygons) {
-    std::vector<std::size_t> ids(polygon.begin(), polygon.end());
-    std::vector<std::size_t> sorted = ids;
+    ids.assign(polygon.begin(), polygon.end());
+    sorted = ids;
     std::sort(sorted.begin(), sorted.end());
     if(ids.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
       throw std::invalid_argument("polygon_soup_topology(): polygon " + std::to_string(t.faces) +
@@ -117,9 +119,9 @@ Soup_topology polygon_soup_topology(const PolygonRange& polygons)
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return edge_ends[i] < edge_ends[j]; });
   internal::Union_find faces_joined(t.faces);
-  std::unordered_map<std::size_t, std::size_t> dense; // point index -> index among the used ones
+  std::vector<std::size_t> dense(used.empty() ? 0 : used.back() + 1); // point index -> index among the used ones
   for(std::size_t i = 0; i < used.size(); ++i)
-    dense.emplace(used[i], i);
+    dense[used[i]] = i;
   internal::Union_find borders(used.size());
   std::vector<bool> on_border(used.size(), false);
   for(std::size_t i = 0; i < order.size();) {
@@ -146,6 +148,54 @@ Soup_topology polygon_soup_topology(const PolygonRange& polygons)
   return t;
 }
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// The vertices of `tm` that have a face (`used`, in the order of vertices(tm)), each one's index
+// among them (`index`: 1 + that index, 0 for an isolated vertex) and the classes of coincident
+// junction vertices (`same`, over the used indices).
+template <class FaceGraph>
+struct Weld_classes
+{
+  using vertex_descriptor = typename boost::graph_traits<FaceGraph>::vertex_descriptor;
+  static constexpr std::size_t none = std::size_t(-1);
+  std::vector<vertex_descriptor> used;
+  typename boost::property_map<FaceGraph, CGAL::dynamic_vertex_property_t<std::size_t> >::const_type index;
+  Union_find same{0};
+
+  template <class JunctionRange>
+  Weld_classes(const FaceGraph& tm, const JunctionRange& junctions, const char* where)
+    : index(get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm))
+  {
+    // (a junction may name a vertex that is no longer in tm: the ones named are looked for)
+    std::unordered_set<vertex_descriptor> named, alive;
+    for(const auto& junction : junctions) {
+      if(junction.sheet.size() != junction.model.size())
+        throw std::invalid_argument(std::string(where) + "(): a junction curve has " + std::to_string(junction.sheet.size()) +
+                                    " sheet vertices and " + std::to_string(junction.model.size()) + " model vertices");
+      named.insert(junction.sheet.begin(), junction.sheet.end());
+      named.insert(junction.model.begin(), junction.model.end());
+    }
+    for(vertex_descriptor v : vertices(tm))
+      if(halfedge(v, tm) != boost::graph_traits<FaceGraph>::null_halfedge()) {
+        used.push_back(v);
+        put(index, v, used.size());
+        if(!named.empty() && named.count(v))
+          alive.insert(v);
+      }
+    same = Union_find(used.size());
+    for(const auto& junction : junctions)
+      for(std::size_t i = 0; i < junction.sheet.size(); ++i)
+        if(alive.count(junction.sheet[i]) && alive.count(junction.model[i]))
+          same.unite(of(junction.sheet[i]), of(junction.model[i]));
+  }
+  // the used index of a vertex that has a face
+  std::size_t of(vertex_descriptor v) const { return get(index, v) - 1; }
+};
+
+} // namespace internal
+/// \endcond
+
 /*!
   \ingroup PkgDeformableSurfaceNonManifold
 
@@ -165,29 +215,15 @@ void weld_junctions(const FaceGraph& tm, const JunctionRange& junctions, std::ve
 {
   using vertex_descriptor = typename boost::graph_traits<FaceGraph>::vertex_descriptor;
   const auto vpm = get(CGAL::vertex_point, tm);
-  std::unordered_map<vertex_descriptor, std::size_t> index;
-  std::vector<vertex_descriptor> used;
-  for(vertex_descriptor v : vertices(tm))
-    if(halfedge(v, tm) != boost::graph_traits<FaceGraph>::null_halfedge()) {
-      index.emplace(v, used.size());
-      used.push_back(v);
-    }
-  internal::Union_find same(used.size());
-  for(const auto& junction : junctions) {
-    if(junction.sheet.size() != junction.model.size())
-      throw std::invalid_argument("weld_junctions(): a junction curve has " + std::to_string(junction.sheet.size()) +
-                                  " sheet vertices and " + std::to_string(junction.model.size()) + " model vertices");
-    for(std::size_t i = 0; i < junction.sheet.size(); ++i) {
-      const auto a = index.find(junction.sheet[i]), b = index.find(junction.model[i]);
-      if(a != index.end() && b != index.end())
-        same.unite(a->second, b->second);
-    }
-  }
-  std::vector<std::size_t> point_of(used.size(), std::size_t(-1));
+  internal::Weld_classes<FaceGraph> classes(tm, junctions, "weld_junctions");
+  const std::vector<vertex_descriptor>& used = classes.used;
+  internal::Union_find& same = classes.same;
+  constexpr std::size_t none = internal::Weld_classes<FaceGraph>::none;
+  std::vector<std::size_t> point_of(used.size(), none);
   std::vector<std::array<double, 4> > sums;
   for(std::size_t i = 0; i < used.size(); ++i) {
     const std::size_t root = same.find(i);
-    if(point_of[root] == std::size_t(-1)) {
+    if(point_of[root] == none) {
       point_of[root] = sums.size();
       sums.push_back({0, 0, 0, 0});
     }
@@ -206,7 +242,7 @@ void weld_junctions(const FaceGraph& tm, const JunctionRange& junctions, std::ve
   for(auto f : faces(tm)) {
     std::vector<std::size_t> polygon;
     for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm), tm))
-      polygon.push_back(point_of[index.at(v)]);
+      polygon.push_back(point_of[classes.of(v)]);
     polygons.push_back(std::move(polygon));
   }
 }
@@ -220,11 +256,77 @@ void weld_junctions(const FaceGraph& tm, const JunctionRange& junctions, std::ve
 template <class FaceGraph, class JunctionRange>
 Soup_topology welded_topology(const FaceGraph& tm, const JunctionRange& junctions)
 {
-  using Point = typename boost::property_traits<typename boost::property_map<FaceGraph, CGAL::vertex_point_t>::const_type>::value_type;
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t> > polygons;
-  weld_junctions(tm, junctions, points, polygons);
-  return polygon_soup_topology(polygons);
+  // the counts of polygon_soup_topology() on weld_junctions()'s soup, in linear time: only the
+  // edges at welded vertices are sorted, to find the ones that the weld merges (a reconstruction
+  // counts its surface after every run). The mesh has no two edges between the same vertices.
+  using vertex_descriptor = typename boost::graph_traits<FaceGraph>::vertex_descriptor;
+  using halfedge_descriptor = typename boost::graph_traits<FaceGraph>::halfedge_descriptor;
+  using face_descriptor = typename boost::graph_traits<FaceGraph>::face_descriptor;
+  internal::Weld_classes<FaceGraph> classes(tm, junctions, "welded_topology");
+  const std::size_t n = classes.used.size();
+  std::vector<std::size_t> root(n), class_size(n, 0);
+  for(std::size_t i = 0; i < n; ++i)
+    ++class_size[root[i] = classes.same.find(i)];
+  Soup_topology t;
+  for(std::size_t i = 0; i < n; ++i)
+    t.vertices += root[i] == i ? 1 : 0;
+  auto face_index = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
+  std::vector<std::size_t> corners;
+  for(face_descriptor f : faces(tm)) {
+    corners.clear();
+    for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+      corners.push_back(root[classes.of(v)]);
+    std::sort(corners.begin(), corners.end());
+    if(corners.size() < 3 || std::adjacent_find(corners.begin(), corners.end()) != corners.end())
+      throw std::invalid_argument("welded_topology(): face " + std::to_string(t.faces) +
+                                  " has fewer than 3 distinct vertices once welded");
+    put(face_index, f, t.faces++);
+  }
+  internal::Union_find faces_joined(t.faces), borders(n);
+  std::vector<bool> on_border(n, false);
+  auto border_edge = [&](std::size_t a, std::size_t b) {
+    ++t.boundary_edges;
+    borders.unite(a, b);
+    on_border[a] = on_border[b] = true;
+  };
+  // (welded end points, face) for each side of an edge with a welded end: the weld may merge it
+  // with another edge
+  std::vector<std::array<std::size_t, 3> > welded_sides;
+  for(auto e : edges(tm)) {
+    const halfedge_descriptor h = halfedge(e, tm), o = opposite(h, tm);
+    const std::size_t a = root[classes.of(source(h, tm))], b = root[classes.of(target(h, tm))];
+    if(class_size[a] > 1 || class_size[b] > 1) {
+      for(halfedge_descriptor g : {h, o})
+        if(!is_border(g, tm))
+          welded_sides.push_back({(std::min)(a, b), (std::max)(a, b), get(face_index, face(g, tm))});
+      continue;
+    }
+    ++t.edges;
+    if(is_border(h, tm) || is_border(o, tm))
+      border_edge(a, b);
+    else
+      faces_joined.unite(get(face_index, face(h, tm)), get(face_index, face(o, tm)));
+  }
+  std::sort(welded_sides.begin(), welded_sides.end());
+  for(std::size_t i = 0; i < welded_sides.size();) {
+    std::size_t j = i;
+    while(j < welded_sides.size() && welded_sides[j][0] == welded_sides[i][0] && welded_sides[j][1] == welded_sides[i][1]) {
+      faces_joined.unite(welded_sides[j][2], welded_sides[i][2]);
+      ++j;
+    }
+    ++t.edges;
+    if(j - i == 1)
+      border_edge(welded_sides[i][0], welded_sides[i][1]);
+    else if(j - i > 2)
+      ++t.nonmanifold_edges;
+    i = j;
+  }
+  for(std::size_t f = 0; f < t.faces; ++f)
+    t.components += faces_joined.find(f) == f ? 1 : 0;
+  for(std::size_t v = 0; v < n; ++v)
+    t.boundary_loops += on_border[v] && borders.find(v) == v ? 1 : 0;
+  t.euler_characteristic = long(t.vertices) - long(t.edges) + long(t.faces);
+  return t;
 }
 
 /*!

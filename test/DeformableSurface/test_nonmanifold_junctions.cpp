@@ -72,10 +72,16 @@ TEST_CASE("three fins welded along their hinge make one surface with non-manifol
   CHECK(t.boundary_loops == 1);
   CHECK(t.boundary_edges == std::size_t(3 * 3 * n));
   CHECK(t.euler_characteristic == 1); // three discs (3) glued along a path: 2 (n + 1) vertices and 2 n edges fewer
+  // welded_topology() counts the mesh directly: the same figures as the soup's
   const DS::Soup_topology w = DS::welded_topology(m, junctions);
-  CHECK(w.components == t.components);
-  CHECK(w.nonmanifold_edges == t.nonmanifold_edges);
   CHECK(w.vertices == t.vertices);
+  CHECK(w.edges == t.edges);
+  CHECK(w.faces == t.faces);
+  CHECK(w.components == t.components);
+  CHECK(w.boundary_edges == t.boundary_edges);
+  CHECK(w.boundary_loops == t.boundary_loops);
+  CHECK(w.nonmanifold_edges == t.nonmanifold_edges);
+  CHECK(w.euler_characteristic == t.euler_characteristic);
   // every non-manifold edge lies on the hinge
   {
     std::map<std::pair<std::size_t, std::size_t>, int> count;
