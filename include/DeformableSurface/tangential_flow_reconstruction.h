@@ -311,7 +311,9 @@ public:
                parameters::choose_parameter(parameters::get_parameter(np, internal_np::number_of_neighbors), std::size_t(10)),
                np)),
       speed_(make_speed(np, 1.0)),
-      state_(get(CGAL::dynamic_vertex_property_t<unsigned char>(), tm))
+      state_(get(CGAL::dynamic_vertex_property_t<unsigned char>(), tm)),
+      vertex_stamp_(get(CGAL::dynamic_vertex_property_t<unsigned>(), tm)),
+      face_stamp_(get(CGAL::dynamic_face_property_t<unsigned>(), tm))
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
@@ -383,29 +385,7 @@ public:
     fronts have stopped). Returns `false` when there is nothing left to do (then the status says
     `converged`), `true` otherwise. The mesh is valid after every step.
   */
-  bool step()
-  {
-    if(finished_)
-      return false;
-    if(count_active() == 0)
-      demote_lone_non_manifold();
-    if(count_active() == 0 && !post_stitch() && !start_seeds()) {
-      close_small_loops();
-      finished_ = true;
-      update_status();
-      status_.converged = true;
-      return false;
-    }
-    ++status_.iterations;
-    grow();
-    relax();
-    detect_collisions();
-    if(status_.iterations % progress_period == 0)
-      stop_stuck_vertices();
-    time_ += dt_;
-    update_status(false);
-    return true;
-  }
+  bool step() { return advance(true); }
 
   /*!
     Runs `step()` until it returns `false`, the visitor stops it or `number_of_iterations` steps are
@@ -422,7 +402,7 @@ public:
     Step_report report;
     report.maximum_iterations = max_iterations_;
     report.phase = "growing";
-    while(status_.iterations < max_iterations_ && step()) {
+    while(status_.iterations < max_iterations_ && advance(false)) {
       report.iteration = status_.iterations;
       report.active = status_.active_vertices;
       report.time = time_;
@@ -577,6 +557,38 @@ private:
   const Point_3& pos(vertex_descriptor v) const { return get(CGAL::vertex_point, tm_, v); }
   void set_pos(vertex_descriptor v, const Point_3& p) { put(get(CGAL::vertex_point, tm_), v, p); }
   void set_state(vertex_descriptor v, Front_state s) { put(state_, v, static_cast<unsigned char>(s)); }
+
+  // a stamp that no element has yet (after 2^32 of them, every stamp is cleared first)
+  template <class StampMap, class Range>
+  static unsigned next_generation(StampMap& stamp, unsigned& generation, const Range& all)
+  {
+    if(++generation == 0) {
+      for(auto x : all)
+        put(stamp, x, 0u);
+      generation = 1;
+    }
+    return generation;
+  }
+  unsigned next_vertex_generation() { return next_generation(vertex_stamp_, vertex_generation_, vertices(tm_)); }
+  unsigned next_face_generation() const { return next_generation(face_stamp_, face_generation_, faces(tm_)); }
+
+  // sorts `xs` and removes its repeated elements (marked off in one pass first: the lists
+  // gathered around the front repeat each element several times)
+  template <class Descriptor, class StampMap>
+  static void remove_repeated(std::vector<Descriptor>& xs, StampMap& stamp, unsigned generation)
+  {
+    xs.erase(std::remove_if(xs.begin(), xs.end(),
+                            [&](Descriptor x) {
+                              if(get(stamp, x) == generation)
+                                return true;
+                              put(stamp, x, generation);
+                              return false;
+                            }),
+             xs.end());
+    std::sort(xs.begin(), xs.end());
+  }
+  void remove_repeated(std::vector<vertex_descriptor>& vs) { remove_repeated(vs, vertex_stamp_, next_vertex_generation()); }
+  void remove_repeated(std::vector<face_descriptor>& fs) { remove_repeated(fs, face_stamp_, next_face_generation()); }
   static double len(const Vector_3& v) { return std::sqrt(CGAL::to_double(v.squared_length())); }
   double dist(vertex_descriptor a, vertex_descriptor b) const { return len(pos(b) - pos(a)); }
 
@@ -797,6 +809,32 @@ private:
   // ---------------------------------------------------------------- growth
   // the border halfedges whose targets are active (a scan of the vertices: reading a mark is cheap,
   // and only the active ones are walked around)
+  // step(); the topology of the surface is counted when the deformation ends only if
+  // `count_topology` (run() counts it once, after the final steps)
+  bool advance(bool count_topology)
+  {
+    if(finished_)
+      return false;
+    if(count_active() == 0)
+      demote_lone_non_manifold();
+    if(count_active() == 0 && !post_stitch() && !start_seeds()) {
+      close_small_loops();
+      finished_ = true;
+      update_status(count_topology);
+      status_.converged = true;
+      return false;
+    }
+    ++status_.iterations;
+    grow();
+    relax();
+    detect_collisions();
+    if(status_.iterations % progress_period == 0)
+      stop_stuck_vertices();
+    time_ += dt_;
+    update_status(false);
+    return true;
+  }
+
   void collect_front()
   {
     front_.clear();
@@ -919,7 +957,7 @@ private:
   }
 
   // ---------------------------------------------------------------- relaxation
-  void collect_region(std::vector<face_descriptor>& region) const
+  void collect_region(std::vector<face_descriptor>& region)
   {
     region.clear();
     std::vector<vertex_descriptor> ring;
@@ -936,12 +974,10 @@ private:
               for(vertex_descriptor w : vertices_around_face(halfedge(f, tm_), tm_))
                 next_ring.push_back(w);
           }
-      std::sort(next_ring.begin(), next_ring.end());
-      next_ring.erase(std::unique(next_ring.begin(), next_ring.end()), next_ring.end());
+      remove_repeated(next_ring);
       ring.swap(next_ring);
     }
-    std::sort(region.begin(), region.end());
-    region.erase(std::unique(region.begin(), region.end()), region.end());
+    remove_repeated(region);
   }
 
   void relax()
@@ -1002,8 +1038,7 @@ private:
         if(!(front_state(v) != Front_state::ACTIVE && border))
           vs.push_back(v);
       }
-    std::sort(vs.begin(), vs.end());
-    vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+    remove_repeated(vs);
     std::vector<Point_3> projected(vs.size());
     const Field& field = field_;
     internal::parallel_for<ConcurrencyTag>(vs.size(), [&](std::size_t i) { projected[i] = field.project_onto_quadric(pos(vs[i])); });
@@ -1016,8 +1051,7 @@ private:
       for(face_descriptor f : faces_around_target(h, tm_))
         if(f != boost::graph_traits<TriangleMesh>::null_face())
           band.push_back(f);
-    std::sort(band.begin(), band.end());
-    band.erase(std::unique(band.begin(), band.end()), band.end());
+    remove_repeated(band);
     field_.mark_visited_near(band, tm_, FT(visited_));
   }
 
@@ -1094,10 +1128,57 @@ private:
     return false;
   }
 
+  // what an active boundary vertex ran into
+  enum class Hit { NONE, VERTEX, EDGE, FACE_TRANSVERSE, FACE_ALONG };
+  struct Collision
+  {
+    Hit hit = Hit::NONE;
+    vertex_descriptor b = boost::graph_traits<TriangleMesh>::null_vertex(); // (VERTEX)
+    halfedge_descriptor edge = boost::graph_traits<TriangleMesh>::null_halfedge(); // (EDGE: its midpoint)
+  };
+
+  // the collision of the active boundary vertex a (the border halfedge ha ends there), without
+  // changing anything: vertex-vertex and vertex-edge first (the closest boundary vertex or
+  // boundary-edge midpoint it can be welded to), then vertex-face
+  Collision find_collision(halfedge_descriptor ha) const
+  {
+    const vertex_descriptor a = target(ha, tm_);
+    const Vector_3 na = vertex_normal(a);
+    Collision c;
+    double best_d = collision_;
+    std::vector<vertex_descriptor> near;
+    all_vertices_.for_each_near(pos(a), collision_ + max_len_, [&](vertex_descriptor b, double) { near.push_back(b); });
+    for(vertex_descriptor b : near) {
+      if(is_dead(b))
+        continue;
+      if(weldable(ha, b, na, best_d)) {
+        best_d = dist(a, b);
+        c.hit = Hit::VERTEX;
+        c.b = b;
+      }
+      // the boundary edge that ends at b: its midpoint
+      const halfedge_descriptor hb = border_in(b);
+      if(hb == boost::graph_traits<TriangleMesh>::null_halfedge() || source(hb, tm_) == a || b == a)
+        continue;
+      const Point_3 mid = CGAL::midpoint(pos(source(hb, tm_)), pos(b));
+      const double dm = len(mid - pos(a));
+      if(dm < best_d && weldable(ha, b, na, collision_ + max_len_) && weldable(ha, source(hb, tm_), na, collision_ + max_len_) &&
+         std::abs(CGAL::to_double(na * (mid - pos(a)))) <= 0.5 * dm) {
+        best_d = dm;
+        c.hit = Hit::EDGE;
+        c.edge = hb;
+      }
+    }
+    if(c.hit == Hit::NONE)
+      c.hit = face_collision(a, na, near);
+    return c;
+  }
+
   void detect_collisions()
   {
     rebuild_vertex_grid();
     collect_front();
+    // one by one: each weld changes the mesh, and so what the next vertices meet
     std::vector<vertex_descriptor> actives;
     for(halfedge_descriptor h : front_)
       actives.push_back(target(h, tm_));
@@ -1105,52 +1186,30 @@ private:
       const halfedge_descriptor ha = border_in(a);
       if(ha == boost::graph_traits<TriangleMesh>::null_halfedge() || front_state(a) != Front_state::ACTIVE)
         continue; // welded or zipped into the interior meanwhile
-      const Vector_3 na = vertex_normal(a);
-      // vertex-vertex and vertex-edge: the closest boundary vertex (or boundary-edge midpoint)
-      vertex_descriptor best = boost::graph_traits<TriangleMesh>::null_vertex();
-      halfedge_descriptor best_edge = boost::graph_traits<TriangleMesh>::null_halfedge();
-      double best_d = collision_;
-      std::vector<vertex_descriptor> near;
-      all_vertices_.for_each_near(pos(a), collision_ + max_len_, [&](vertex_descriptor b, double) { near.push_back(b); });
-      for(vertex_descriptor b : near) {
-        if(is_dead(b))
-          continue;
-        if(weldable(ha, b, na, best_d)) {
-          best_d = dist(a, b);
-          best = b;
-          best_edge = boost::graph_traits<TriangleMesh>::null_halfedge();
-        }
-        // the boundary edge that ends at b: its midpoint
-        const halfedge_descriptor hb = border_in(b);
-        if(hb == boost::graph_traits<TriangleMesh>::null_halfedge() || source(hb, tm_) == a || b == a)
-          continue;
-        const Point_3 mid = CGAL::midpoint(pos(source(hb, tm_)), pos(b));
-        const double dm = len(mid - pos(a));
-        if(dm < best_d && weldable(ha, b, na, collision_ + max_len_) && weldable(ha, source(hb, tm_), na, collision_ + max_len_) &&
-           std::abs(CGAL::to_double(na * (mid - pos(a)))) <= 0.5 * dm) {
-          best_d = dm;
-          best = b;
-          best_edge = hb;
-        }
-      }
-      if(best != boost::graph_traits<TriangleMesh>::null_vertex()) {
+      const Collision c = find_collision(ha);
+      if(c.hit == Hit::VERTEX || c.hit == Hit::EDGE) {
         ++status_.collisions;
-        vertex_descriptor b = best;
-        if(best_edge != boost::graph_traits<TriangleMesh>::null_halfedge()) {
+        vertex_descriptor b = c.b;
+        if(c.hit == Hit::EDGE) {
           // split the boundary edge at its midpoint and weld to the new vertex
-          const Point_3 mid = CGAL::midpoint(pos(source(best_edge, tm_)), pos(target(best_edge, tm_)));
-          b = split_edge_at(source(best_edge, tm_), target(best_edge, tm_), mid);
+          const Point_3 mid = CGAL::midpoint(pos(source(c.edge, tm_)), pos(target(c.edge, tm_)));
+          b = split_edge_at(source(c.edge, tm_), target(c.edge, tm_), mid);
           set_state(b, Front_state::COLLIDED);
         }
         if(weld(a, b))
           ++status_.stitches;
         else
           set_state(a, Front_state::COLLIDED);
-        continue;
-      }
-      // vertex-face: a non-adjacent interior face near a
-      if(vertex_face_collision(a, na, near))
+      } else if(c.hit != Hit::NONE) {
         ++status_.vertex_face_collisions;
+        if(c.hit == Hit::FACE_TRANSVERSE) {
+          // a transverse sheet: a non-manifold vertex, attached to that sheet when the deformation
+          // stops (`attach_junctions()`)
+          set_state(a, Front_state::NON_MANIFOLD);
+          non_manifold_.push_back(a);
+        } else
+          set_state(a, Front_state::COLLIDED); // sliding over the mesh itself: stop, stitch later
+      }
     }
     // a front that shrinks keeps its density: short edges between active vertices are collapsed
     collect_front();
@@ -1179,7 +1238,9 @@ private:
 
   bool is_dead(vertex_descriptor v) const { return std::find(dead_.begin(), dead_.end(), v) != dead_.end(); }
 
-  bool vertex_face_collision(vertex_descriptor a, const Vector_3& na, const std::vector<vertex_descriptor>& near)
+  // a non-adjacent interior face near a: transverse to a's sheet, or along it (the front slides
+  // over the mesh itself)
+  Hit face_collision(vertex_descriptor a, const Vector_3& na, const std::vector<vertex_descriptor>& near) const
   {
     // the faces with a vertex within six rings of a are adjacent (the fronts that collide are
     // farther apart); the ring is gathered only when a face is near enough to matter
@@ -1188,12 +1249,14 @@ private:
       one_ring.push_back(x);
     bool has_ring = false;
     const double reach = 0.5 * collision_;
+    const unsigned seen = next_face_generation(); // (a face met again from another corner gives the same answer)
     for(vertex_descriptor w : near) {
       if(is_dead(w))
         continue;
       for(face_descriptor f : faces_around_target(halfedge(w, tm_), tm_)) {
-        if(f == boost::graph_traits<TriangleMesh>::null_face())
+        if(f == boost::graph_traits<TriangleMesh>::null_face() || get(face_stamp_, f) == seen)
           continue;
+        put(face_stamp_, f, seen);
         // an interior face: none of its edges on the border
         bool interior = true;
         for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm_), tm_))
@@ -1231,20 +1294,13 @@ private:
         nf = nf / lf;
         const double cosine = std::abs(CGAL::to_double(nf * na));
         const double off_plane = std::abs(CGAL::to_double(nf * (pos(a) - CGAL::centroid(p, q, r))));
-        if(cosine < 0.5) {
-          // a transverse sheet: a non-manifold vertex, attached to that sheet when the
-          // deformation stops (`attach_junctions()`)
-          set_state(a, Front_state::NON_MANIFOLD);
-          non_manifold_.push_back(a);
-          return true;
-        }
-        if(off_plane < 0.3 * collision_) {
-          set_state(a, Front_state::COLLIDED); // sliding over the mesh itself: stop, stitch later
-          return true;
-        }
+        if(cosine < 0.5)
+          return Hit::FACE_TRANSVERSE;
+        if(off_plane < 0.3 * collision_)
+          return Hit::FACE_ALONG;
       }
     }
-    return false;
+    return Hit::NONE;
   }
 
   // whether the faces around a and b face the same way, reversing b's component when they do not
@@ -2077,6 +2133,12 @@ private:
   Field field_;
   Speed_function speed_;
   typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<unsigned char> >::type state_;
+  // marks that remove repeated elements from a list in one pass: an element is already in the
+  // list being cleaned when its stamp is the current generation (no clearing)
+  typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<unsigned> >::type vertex_stamp_;
+  mutable typename boost::property_map<TriangleMesh, CGAL::dynamic_face_property_t<unsigned> >::type face_stamp_;
+  unsigned vertex_generation_ = 0;
+  mutable unsigned face_generation_ = 0;
   double spacing_ = 0, L_ = 0, max_len_ = 0, min_len_ = 0, collision_ = 0, visited_ = 0, gap_ = 0, velocity_ = 0, dt_ = 0;
   double variance_threshold_ = 0;
   std::size_t seeds_at_once_ = 1, max_iterations_ = 0, cursor_ = 0, post_stitch_budget_ = 2000;

@@ -30,7 +30,7 @@ constexpr bool is_parallel()
 /// Calls `f(i)` for every `i` in `[0, n)`; in parallel (TBB) when `ConcurrencyTag` is
 /// `CGAL::Parallel_tag` and TBB is linked. `f` must not depend on the order of the calls.
 template <class ConcurrencyTag, class Function>
-void parallel_for(std::size_t n, const Function& f, std::size_t grain = 256)
+void parallel_for(std::size_t n, const Function& f, std::size_t grain = 16)
 {
 #ifdef CGAL_LINKED_WITH_TBB
   if constexpr(is_parallel<ConcurrencyTag>()) {

@@ -38,12 +38,19 @@ public:
 
   std::size_t size() const { return entries_.size(); }
 
-  // Calls `f(id, squared_distance)` for every element within distance `r` of `q`.
-  template <class Point, class Function>
-  void for_each_near(const Point& q, double r, const Function& f)
+  // Sorts the elements inserted since the last query into their cells: queries from several
+  // threads at once must come after it (a query does it when needed, otherwise).
+  void prepare() const
   {
     if(!bucketed_up_to_date_)
       bucket();
+  }
+
+  // Calls `f(id, squared_distance)` for every element within distance `r` of `q`.
+  template <class Point, class Function>
+  void for_each_near(const Point& q, double r, const Function& f) const
+  {
+    prepare();
     const double x = CGAL::to_double(q.x()), y = CGAL::to_double(q.y()), z = CGAL::to_double(q.z());
     const double r2 = r * r;
     for(std::int64_t i = coord(x - r); i <= coord(x + r); ++i)
@@ -80,7 +87,7 @@ private:
   std::size_t slot(std::uint64_t c) const { return static_cast<std::size_t>((c * 0x9E3779B97F4A7C15ull) >> shift_); }
 
   // a counting sort of the entries by hashed cell (linear time: the grid is rebuilt every step)
-  void bucket()
+  void bucket() const
   {
     shift_ = 63;
     std::size_t buckets = 2;
@@ -101,10 +108,12 @@ private:
   }
 
   double cell_ = 1;
-  std::vector<Entry> entries_, bucketed_;
-  std::vector<std::size_t> start_ = std::vector<std::size_t>(3, 0), fill_; // (fill_: kept to reuse its storage)
-  int shift_ = 63;
-  bool bucketed_up_to_date_ = true;
+  std::vector<Entry> entries_;
+  // the cells, sorted on demand by the first query after an insertion
+  mutable std::vector<Entry> bucketed_;
+  mutable std::vector<std::size_t> start_ = std::vector<std::size_t>(3, 0), fill_; // (fill_: kept to reuse its storage)
+  mutable int shift_ = 63;
+  mutable bool bucketed_up_to_date_ = true;
 };
 
 } // namespace internal
