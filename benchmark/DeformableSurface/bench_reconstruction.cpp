@@ -3,8 +3,13 @@
 // scale-space and Poisson reconstructions, plus any peer meshes found on disk (Open3D's, written by
 // scripts/bench_open3d.py), on the same clouds, with the same figures, in one table.
 //
-//   bench_reconstruction [--clouds a,b,...] [--samples N] [--time-limit S] [--csv FILE]
-//                        [--export-clouds DIR] [--peer-meshes DIR] [--write-meshes DIR]
+//   bench_reconstruction [--clouds a,b,...] [--samples N] [--time-limit S] [--edge-length F]
+//                        [--repeat N] [--csv FILE] [--export-clouds DIR] [--peer-meshes DIR]
+//                        [--write-meshes DIR]
+//
+// (--edge-length F: the package's runs with a target edge length of F times the average spacing
+// instead of the default, to see the trade between the mesh's size and its accuracy. --repeat N:
+// each method runs N times and the fastest run is reported, for timings on a busy machine.)
 //
 // Clouds, generated deterministically (std::mt19937, fixed seeds):
 //   kitten       CGAL's points_3/kitten.xyz, 5210 points (its normals are ignored). No true surface
@@ -377,7 +382,7 @@ void fail(Reconstruction& r, const std::exception& e)
 // Runs `run(r)` and fills in the time and the peak memory it added, then turns a soup output into
 // `r.mesh`; an exception becomes a note.
 template <class Run>
-Reconstruction measure(const std::string& method, const Run& run)
+Reconstruction measure_once(const std::string& method, const Run& run)
 {
   Reconstruction r;
   r.method = method;
@@ -407,14 +412,36 @@ Reconstruction measure(const std::string& method, const Run& run)
   return r;
 }
 
+// The fastest of `repeats` runs (the others are the same results: the methods are deterministic);
+// the time of one run varies by tens of percent on a shared machine.
+template <class Run>
+Reconstruction measure(const std::string& method, const Run& run, unsigned repeats)
+{
+  Reconstruction best = measure_once(method, run);
+  for(unsigned i = 1; i < repeats && !best.failed; ++i) {
+    Reconstruction r = measure_once(method, run);
+    if(r.seconds < best.seconds)
+      best = std::move(r);
+  }
+  return best;
+}
+
 // The package, default parameters, stopped by its visitor after `time_limit` seconds; returns its
 // status as a note.
-std::string run_tangential_flow(const std::vector<Point>& points, Reconstruction& r, bool parallel, double time_limit)
+std::string run_tangential_flow(const std::vector<Point>& points, Reconstruction& r, bool parallel, double time_limit,
+                                double edge_length)
 {
   const double t0 = ds_bench::now_seconds();
   const auto in_time = [t0, time_limit](const DS::Step_report&) { return ds_bench::now_seconds() - t0 < time_limit; };
   auto run = [&](auto tag) {
-    DS::Tangential_flow_reconstruction_3<Mesh, decltype(tag)> flow(points, r.mesh);
+    using Flow = DS::Tangential_flow_reconstruction_3<Mesh, decltype(tag)>;
+    std::unique_ptr<Flow> made;
+    if(edge_length > 0) // in units of the average spacing that the class computes itself
+      made.reset(new Flow(points, r.mesh, DS::parameters::target_edge_length(
+                                            edge_length * CGAL::to_double(DS::Point_set_field_3<K>(points).average_spacing(6)))));
+    else
+      made.reset(new Flow(points, r.mesh));
+    Flow& flow = *made;
     const DS::Tangential_flow_status status = flow.run(in_time);
     r.junctions = flow.junctions();
     return status;
@@ -601,6 +628,8 @@ int main(int argc, char** argv)
     {{"clouds", "LIST", "comma-separated clouds among " + all_clouds, all_clouds},
      {"samples", "N", "points sampled on each mesh and on the true surface", "50000"},
      {"time-limit", "S", "seconds after which the package's visitor stops a run", "300"},
+     {"edge-length", "F", "the package's target edge length in units of the average spacing (0: its default)", "0"},
+     {"repeat", "N", "runs of each method; the fastest is reported", "1"},
      {"csv", "FILE", "write the table as CSV", ""},
      {"export-clouds", "DIR", "write each cloud as DIR/<cloud>.xyz (precision 17) and exit", ""},
      {"peer-meshes", "DIR", "also evaluate DIR/<cloud>_<method>.ply|.off (seconds from .summary)", ""},
@@ -614,6 +643,12 @@ int main(int argc, char** argv)
     if(samples == 0)
       throw std::invalid_argument("--samples must be positive");
     const double time_limit = cl.get_as<double>("time-limit");
+    const double edge_length = cl.get_as<double>("edge-length");
+    const unsigned repeats = cl.get_as<unsigned>("repeat");
+    if(repeats == 0)
+      throw std::invalid_argument("--repeat must be positive");
+    if(!(edge_length >= 0))
+      throw std::invalid_argument("--edge-length must not be negative");
     if(!(time_limit > 0))
       throw std::invalid_argument("--time-limit must be positive");
 
@@ -667,11 +702,11 @@ int main(int argc, char** argv)
       const std::vector<Point>& pts = cloud.points;
       for(bool parallel : {false, true})
         results.push_back(measure(parallel ? "ds_tangential_flow_par" : "ds_tangential_flow_seq", [&](Reconstruction& r) {
-          r.notes = run_tangential_flow(pts, r, parallel, time_limit);
-        }));
-      results.push_back(measure("cgal_advancing_front", [&](Reconstruction& r) { run_advancing_front(pts, r); }));
-      results.push_back(measure("cgal_scale_space", [&](Reconstruction& r) { run_scale_space(pts, r); }));
-      results.push_back(measure("cgal_poisson", [&](Reconstruction& r) { run_poisson(pts, r); }));
+          r.notes = run_tangential_flow(pts, r, parallel, time_limit, edge_length);
+        }, repeats));
+      results.push_back(measure("cgal_advancing_front", [&](Reconstruction& r) { run_advancing_front(pts, r); }, repeats));
+      results.push_back(measure("cgal_scale_space", [&](Reconstruction& r) { run_scale_space(pts, r); }, repeats));
+      results.push_back(measure("cgal_poisson", [&](Reconstruction& r) { run_poisson(pts, r); }, repeats));
       const auto it = peers.find(cloud.name);
       if(it != peers.end())
         for(const fs::path& f : it->second)
