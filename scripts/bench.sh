@@ -40,6 +40,7 @@ if [ -x "$recon" ]; then
   else
     echo "bench: Open3D is not available (python3-open3d): its rows of bench_reconstruction are skipped" >&2
   fi
-  "$recon" --csv "$out/bench_reconstruction.csv" "${peers[@]}"
+  # (the fastest of three runs of each method: one run's time varies by tens of percent on a shared machine)
+  "$recon" --repeat 3 --csv "$out/bench_reconstruction.csv" "${peers[@]}"
 fi
 echo "bench: tables in $out" >&2
