@@ -35,6 +35,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <random>
 #include <utility>
 #include <vector>
@@ -2025,6 +2026,56 @@ private:
     junction_chains(chains, closed);
     for(std::size_t i = 0; i < chains.size(); ++i)
       attach_chain(chains[i].first, chains[i].second, closed[i]);
+    keep_weldable_junctions();
+  }
+
+  // A junction whose weld would merge two corners of a face is dropped (its sheet stays apart,
+  // its border coincident with the model there): two chains attached along the same vertices of
+  // the model, where a front folded onto itself, would weld two neighbours of a sheet into one
+  // point. The junctions are kept in order, each when it welds cleanly with the ones kept before.
+  void keep_weldable_junctions()
+  {
+    std::vector<Junction_curve<vertex_descriptor> > kept;
+    for(const auto& junction : junctions_) {
+      kept.push_back(junction);
+      if(!welds_cleanly(kept))
+        kept.pop_back();
+    }
+    junctions_.swap(kept);
+  }
+
+  // whether welding `junctions` leaves every face around their vertices with three distinct corners
+  bool welds_cleanly(const std::vector<Junction_curve<vertex_descriptor> >& junctions) const
+  {
+    std::map<vertex_descriptor, vertex_descriptor> parent;
+    auto find = [&](vertex_descriptor v) {
+      auto it = parent.find(v);
+      while(it != parent.end() && it->second != v) {
+        v = it->second;
+        it = parent.find(v);
+      }
+      return v;
+    };
+    for(const auto& junction : junctions)
+      for(std::size_t i = 0; i < junction.sheet.size(); ++i) {
+        const vertex_descriptor a = find(junction.sheet[i]), b = find(junction.model[i]);
+        parent[a] = a;
+        parent[b] = b;
+        if(a != b)
+          parent[a] = b;
+      }
+    std::vector<vertex_descriptor> welded;
+    for(const auto& p : parent)
+      welded.push_back(p.first);
+    for(face_descriptor f : incident_faces(welded)) {
+      std::vector<vertex_descriptor> corners;
+      for(vertex_descriptor v : vertices_around_face(halfedge(f, tm_), tm_))
+        corners.push_back(find(v));
+      std::sort(corners.begin(), corners.end());
+      if(std::adjacent_find(corners.begin(), corners.end()) != corners.end())
+        return false;
+    }
+    return true;
   }
 
   // the border of an open object, where the fronts stalled: each stalled boundary vertex moves along

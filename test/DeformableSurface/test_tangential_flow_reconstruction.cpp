@@ -414,6 +414,29 @@ TEST_CASE("a sphere with a ring on its equator gives one surface whose junction 
     CHECK(m.point(refined.sheet[i]) == m.point(refined.model[i]));
 }
 
+TEST_CASE("junctions that would weld two corners of a face are dropped, and the soup stays valid", "[tangential_flow]")
+{
+  // with this seed the ring's fronts fold along the equator: two chains of the ring were attached
+  // along the same vertices of the sphere, and welding both made faces with two equal corners
+  // (the status then threw)
+  const std::vector<P> pts = ds_example::saturn_cloud<P>();
+  Mesh m;
+  DS::Tangential_flow_reconstruction_3<Mesh, CGAL::Sequential_tag> flow(pts, m, CGAL::parameters::random_seed(4u));
+  DS::Tangential_flow_status status;
+  REQUIRE_NOTHROW(status = flow.run());
+  CHECK(status.converged);
+  CHECK(CGAL::is_valid_polygon_mesh(m));
+  std::vector<P> points;
+  std::vector<std::vector<std::size_t> > faces;
+  DS::weld_junctions(m, flow.junctions(), points, faces);
+  DS::Soup_topology welded;
+  REQUIRE_NOTHROW(welded = DS::polygon_soup_topology(faces)); // every polygon has three distinct corners
+  CHECK(welded.components == status.components);
+  CHECK(welded.boundary_loops == status.boundary_loops);
+  CHECK(welded.nonmanifold_edges == status.nonmanifold_edges);
+  CHECK(status.junction_curves == flow.junctions().size());
+}
+
 TEST_CASE("a plane strip touching a sphere tangentially is not a junction", "[tangential_flow]")
 {
   const std::vector<P> pts = ds_example::sphere_and_tangent_strip_cloud<P>();
