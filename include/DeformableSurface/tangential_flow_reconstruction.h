@@ -483,7 +483,8 @@ public:
   const std::vector<vertex_descriptor>& non_manifold_vertices() const { return non_manifold_; }
   /// The junction curves of the non-manifold surface (`run()` attaches them when the deformation
   /// stops): pairs of coincident vertices of two sheets of the mesh, welded by `weld_junctions()` and
-  /// `write_nonmanifold_soup()`.
+  /// `write_nonmanifold_soup()`. A chain whose weld would merge two corners of a face (two chains
+  /// attached along the same vertices) is not recorded: its sheet keeps a border there.
   const std::vector<Junction_curve<vertex_descriptor> >& junctions() const { return junctions_; }
   /// The average spacing `s` of the points.
   double average_spacing() const { return spacing_; }
