@@ -571,7 +571,7 @@ private:
     }
     return generation;
   }
-  unsigned next_vertex_generation() { return next_generation(vertex_stamp_, vertex_generation_, vertices(tm_)); }
+  unsigned next_vertex_generation() const { return next_generation(vertex_stamp_, vertex_generation_, vertices(tm_)); }
   unsigned next_face_generation() const { return next_generation(face_stamp_, face_generation_, faces(tm_)); }
 
   // sorts `xs` and removes its repeated elements (marked off in one pass first: the lists
@@ -658,23 +658,29 @@ private:
   }
 
   // breadth first from a, ring by ring, up to `hops` rings: the number of the ring that holds
-  // `target` (then it stops), else `hops + 1`; `seen` gets the vertices reached, sorted
-  int mesh_rings(vertex_descriptor a, int hops, vertex_descriptor target, std::vector<vertex_descriptor>& seen) const
+  // `target` (then it stops), else `hops + 1`; `seen` (if not null) gets the vertices reached. The
+  // vertices reached are marked with the shared vertex stamps: one search at a time (the mesh
+  // distance of a weld runs for many pairs of vertices, up to 16 rings).
+  int mesh_rings(vertex_descriptor a, int hops, vertex_descriptor target, std::vector<vertex_descriptor>* seen) const
   {
-    std::vector<vertex_descriptor> ring = {a};
-    seen = {a}; // (kept sorted up to the current ring)
+    const unsigned reached = next_vertex_generation();
+    std::vector<vertex_descriptor> ring = {a}, next_ring;
+    put(vertex_stamp_, a, reached);
+    if(seen)
+      *seen = {a};
     for(int i = 1; i <= hops && !ring.empty(); ++i) {
-      std::vector<vertex_descriptor> next_ring;
+      next_ring.clear();
+      bool found = false;
       for(vertex_descriptor v : ring)
         for(vertex_descriptor w : vertices_around_target(halfedge(v, tm_), tm_))
-          if(!std::binary_search(seen.begin(), seen.end(), w))
+          if(get(vertex_stamp_, w) != reached) {
+            put(vertex_stamp_, w, reached);
             next_ring.push_back(w);
-      std::sort(next_ring.begin(), next_ring.end());
-      next_ring.erase(std::unique(next_ring.begin(), next_ring.end()), next_ring.end());
-      const std::size_t middle = seen.size();
-      seen.insert(seen.end(), next_ring.begin(), next_ring.end());
-      std::inplace_merge(seen.begin(), seen.begin() + middle, seen.end());
-      if(std::binary_search(next_ring.begin(), next_ring.end(), target))
+            found = found || w == target;
+          }
+      if(seen)
+        seen->insert(seen->end(), next_ring.begin(), next_ring.end());
+      if(found)
         return i;
       ring.swap(next_ring);
     }
@@ -685,7 +691,8 @@ private:
   std::vector<vertex_descriptor> mesh_ring(vertex_descriptor a, int hops) const
   {
     std::vector<vertex_descriptor> seen;
-    mesh_rings(a, hops, boost::graph_traits<TriangleMesh>::null_vertex(), seen);
+    mesh_rings(a, hops, boost::graph_traits<TriangleMesh>::null_vertex(), &seen);
+    std::sort(seen.begin(), seen.end());
     return seen;
   }
 
@@ -693,8 +700,7 @@ private:
   // are far apart in it)
   int mesh_distance(vertex_descriptor a, vertex_descriptor b, int hops) const
   {
-    std::vector<vertex_descriptor> seen;
-    return mesh_rings(a, hops, b, seen);
+    return mesh_rings(a, hops, b, nullptr);
   }
 
   // the number of edges of the border loop of h, counted up to `cap`
@@ -2187,10 +2193,9 @@ private:
   typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<unsigned char> >::type state_;
   // marks that remove repeated elements from a list in one pass: an element is already in the
   // list being cleaned when its stamp is the current generation (no clearing)
-  typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<unsigned> >::type vertex_stamp_;
+  mutable typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<unsigned> >::type vertex_stamp_;
   mutable typename boost::property_map<TriangleMesh, CGAL::dynamic_face_property_t<unsigned> >::type face_stamp_;
-  unsigned vertex_generation_ = 0;
-  mutable unsigned face_generation_ = 0;
+  mutable unsigned vertex_generation_ = 0, face_generation_ = 0;
   double spacing_ = 0, L_ = 0, max_len_ = 0, min_len_ = 0, collision_ = 0, visited_ = 0, gap_ = 0, velocity_ = 0, dt_ = 0;
   double variance_threshold_ = 0;
   std::size_t seeds_at_once_ = 1, max_iterations_ = 0, cursor_ = 0, post_stitch_budget_ = 2000;
