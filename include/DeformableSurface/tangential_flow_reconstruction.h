@@ -815,8 +815,6 @@ private:
   }
 
   // ---------------------------------------------------------------- growth
-  // the border halfedges whose targets are active (a scan of the vertices: reading a mark is cheap,
-  // and only the active ones are walked around)
   // step(); the topology of the surface is counted when the deformation ends only if
   // `count_topology` (run() counts it once, after the final steps)
   bool advance(bool count_topology)
@@ -843,6 +841,8 @@ private:
     return true;
   }
 
+  // the border halfedges whose targets are active (a scan of the vertices: reading a mark is cheap,
+  // and only the active ones are walked around)
   void collect_front()
   {
     front_.clear();
@@ -1146,8 +1146,9 @@ private:
   };
 
   // the collision of the active boundary vertex a (the border halfedge ha ends there), without
-  // changing anything: vertex-vertex and vertex-edge first (the closest boundary vertex or
-  // boundary-edge midpoint it can be welded to), then vertex-face
+  // changing the mesh: vertex-vertex and vertex-edge first (the closest boundary vertex or
+  // boundary-edge midpoint it can be welded to), then vertex-face (one search at a time: the
+  // searches mark vertices and faces with the shared stamps)
   Collision find_collision(halfedge_descriptor ha) const
   {
     const vertex_descriptor a = target(ha, tm_);
