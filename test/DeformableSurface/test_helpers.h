@@ -1,10 +1,11 @@
-// Shapes with known answers, shared by the tests.
+// Shapes with known answers, and checks, shared by the tests.
 #ifndef DS_TEST_HELPERS_H
 #define DS_TEST_HELPERS_H
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/subdivision_method_3.h>
+#include <catch2/catch.hpp>
 
 #include "../../examples/DeformableSurface/example_clouds.h"
 
@@ -99,6 +100,18 @@ CGAL::Surface_mesh<typename K::Point_3> hemisphere(std::size_t rings, std::size_
   for(std::size_t j = 0; j < m; ++j)
     mesh.add_face(ring[rings - 1][j], ring[rings - 1][(j + 1) % m], pole);
   return mesh;
+}
+
+// Checks that two topology summaries (DS::Mesh_topology, DS::Soup_topology) have the same counts.
+template <class TopologyA, class TopologyB>
+void check_same_counts(const TopologyA& a, const TopologyB& b)
+{
+  CHECK(a.vertices == b.vertices);
+  CHECK(a.edges == b.edges);
+  CHECK(a.faces == b.faces);
+  CHECK(a.components == b.components);
+  CHECK(a.boundary_loops == b.boundary_loops);
+  CHECK(a.euler_characteristic == b.euler_characteristic);
 }
 
 } // namespace ds_test

@@ -74,14 +74,9 @@ TEST_CASE("three fins welded along their hinge make one surface with non-manifol
   CHECK(t.euler_characteristic == 1); // three discs (3) glued along a path: 2 (n + 1) vertices and 2 n edges fewer
   // welded_topology() counts the mesh directly: the same figures as the soup's
   const DS::Soup_topology w = DS::welded_topology(m, junctions);
-  CHECK(w.vertices == t.vertices);
-  CHECK(w.edges == t.edges);
-  CHECK(w.faces == t.faces);
-  CHECK(w.components == t.components);
+  ds_test::check_same_counts(w, t);
   CHECK(w.boundary_edges == t.boundary_edges);
-  CHECK(w.boundary_loops == t.boundary_loops);
   CHECK(w.nonmanifold_edges == t.nonmanifold_edges);
-  CHECK(w.euler_characteristic == t.euler_characteristic);
   // every non-manifold edge lies on the hinge
   {
     std::map<std::pair<std::size_t, std::size_t>, int> count;
@@ -128,13 +123,9 @@ TEST_CASE("the topology of a manifold soup is the mesh's", "[nonmanifold_junctio
     DS::weld_junctions(m, std::vector<Curve>(), points, polygons);
     const DS::Soup_topology s = DS::polygon_soup_topology(polygons);
     const DS::Mesh_topology t = DS::mesh_topology(m);
-    CHECK(s.vertices == t.vertices);
-    CHECK(s.edges == t.edges);
-    CHECK(s.faces == t.faces);
-    CHECK(s.components == t.components);
-    CHECK(s.boundary_loops == t.boundary_loops);
-    CHECK(s.euler_characteristic == t.euler_characteristic);
+    ds_test::check_same_counts(s, t);
     CHECK(s.nonmanifold_edges == 0);
+    ds_test::check_same_counts(DS::welded_topology(m, std::vector<Curve>()), t);
   }
 }
 

@@ -377,11 +377,8 @@ TEST_CASE("a sphere with a ring on its equator gives one surface whose junction 
   // the status's counts (welded_topology(), on the mesh) are the written soup's
   CHECK(welded.boundary_loops == status.boundary_loops);
   const DS::Soup_topology counted = DS::welded_topology(m, flow.junctions());
-  CHECK(counted.vertices == welded.vertices);
-  CHECK(counted.edges == welded.edges);
-  CHECK(counted.faces == welded.faces);
+  ds_test::check_same_counts(counted, welded);
   CHECK(counted.boundary_edges == welded.boundary_edges);
-  CHECK(counted.euler_characteristic == welded.euler_characteristic);
   // the junction goes round the equator (circumference 2 pi, edges of about L) ...
   CHECK(double(welded.nonmanifold_edges) > 0.7 * 2 * CGAL_PI / flow.target_edge_length());
   CHECK(double(welded.nonmanifold_edges) < 2.0 * 2 * CGAL_PI / flow.target_edge_length());
