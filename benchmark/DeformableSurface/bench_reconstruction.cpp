@@ -428,25 +428,22 @@ Reconstruction measure(const std::string& method, const Run& run, unsigned repea
 
 // The package, default parameters, stopped by its visitor after `time_limit` seconds; returns its
 // status as a note.
+// `target_edge_length` 0 is the package's default.
 std::string run_tangential_flow(const std::vector<Point>& points, Reconstruction& r, bool parallel, double time_limit,
-                                double edge_length)
+                                double target_edge_length)
 {
   const double t0 = ds_bench::now_seconds();
   const auto in_time = [t0, time_limit](const DS::Step_report&) { return ds_bench::now_seconds() - t0 < time_limit; };
-  auto run = [&](auto tag) {
-    using Flow = DS::Tangential_flow_reconstruction_3<Mesh, decltype(tag)>;
-    std::unique_ptr<Flow> made;
-    if(edge_length > 0) // in units of the average spacing that the class computes itself
-      made.reset(new Flow(points, r.mesh, DS::parameters::target_edge_length(
-                                            edge_length * CGAL::to_double(DS::Point_set_field_3<K>(points).average_spacing(6)))));
-    else
-      made.reset(new Flow(points, r.mesh));
-    Flow& flow = *made;
+  auto run = [&](auto tag, const auto& np) {
+    DS::Tangential_flow_reconstruction_3<Mesh, decltype(tag)> flow(points, r.mesh, np);
     const DS::Tangential_flow_status status = flow.run(in_time);
     r.junctions = flow.junctions();
     return status;
   };
-  const DS::Tangential_flow_status s = parallel ? run(CGAL::Parallel_tag()) : run(CGAL::Sequential_tag());
+  auto run_with = [&](const auto& np) { return parallel ? run(CGAL::Parallel_tag(), np) : run(CGAL::Sequential_tag(), np); };
+  const DS::Tangential_flow_status s = target_edge_length > 0
+                                         ? run_with(DS::parameters::target_edge_length(target_edge_length))
+                                         : run_with(DS::parameters::default_values());
   std::ostringstream os;
   os << "iterations=" << s.iterations << " seeds=" << s.seeds << " unvisited=" << s.unvisited_points
      << " converged=" << (s.converged ? "yes" : "no");
@@ -700,9 +697,11 @@ int main(int argc, char** argv)
                         : std::string("-"));
       std::vector<Reconstruction> results;
       const std::vector<Point>& pts = cloud.points;
+      // (--edge-length in units of the average spacing, as the class computes it; outside the timing)
+      const double target_edge_length = edge_length > 0 ? edge_length * CGAL::to_double(field.average_spacing(6)) : 0.0;
       for(bool parallel : {false, true})
         results.push_back(measure(parallel ? "ds_tangential_flow_par" : "ds_tangential_flow_seq", [&](Reconstruction& r) {
-          r.notes = run_tangential_flow(pts, r, parallel, time_limit, edge_length);
+          r.notes = run_tangential_flow(pts, r, parallel, time_limit, target_edge_length);
         }, repeats));
       results.push_back(measure("cgal_advancing_front", [&](Reconstruction& r) { run_advancing_front(pts, r); }, repeats));
       results.push_back(measure("cgal_scale_space", [&](Reconstruction& r) { run_scale_space(pts, r); }, repeats));

@@ -35,7 +35,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <map>
 #include <random>
 #include <utility>
 #include <vector>
@@ -589,8 +588,8 @@ private:
              xs.end());
     std::sort(xs.begin(), xs.end());
   }
-  void remove_repeated(std::vector<vertex_descriptor>& vs) { remove_repeated(vs, vertex_stamp_, next_vertex_generation()); }
-  void remove_repeated(std::vector<face_descriptor>& fs) { remove_repeated(fs, face_stamp_, next_face_generation()); }
+  void remove_repeated(std::vector<vertex_descriptor>& vs) const { remove_repeated(vs, vertex_stamp_, next_vertex_generation()); }
+  void remove_repeated(std::vector<face_descriptor>& fs) const { remove_repeated(fs, face_stamp_, next_face_generation()); }
   static double len(const Vector_3& v) { return std::sqrt(CGAL::to_double(v.squared_length())); }
   double dist(vertex_descriptor a, vertex_descriptor b) const { return len(pos(b) - pos(a)); }
 
@@ -739,8 +738,7 @@ private:
       for(face_descriptor f : faces_around_target(halfedge(x, tm_), tm_))
         if(f != boost::graph_traits<TriangleMesh>::null_face())
           fs.push_back(f);
-    std::sort(fs.begin(), fs.end());
-    fs.erase(std::unique(fs.begin(), fs.end()), fs.end());
+    remove_repeated(fs);
     return fs;
   }
 
@@ -965,7 +963,7 @@ private:
   }
 
   // ---------------------------------------------------------------- relaxation
-  void collect_region(std::vector<face_descriptor>& region)
+  void collect_region(std::vector<face_descriptor>& region) const
   {
     region.clear();
     std::vector<vertex_descriptor> ring;
@@ -2055,30 +2053,16 @@ private:
   // whether welding `junctions` leaves every face around their vertices with three distinct corners
   bool welds_cleanly(const std::vector<Junction_curve<vertex_descriptor> >& junctions) const
   {
-    std::map<vertex_descriptor, vertex_descriptor> parent;
-    auto find = [&](vertex_descriptor v) {
-      auto it = parent.find(v);
-      while(it != parent.end() && it->second != v) {
-        v = it->second;
-        it = parent.find(v);
-      }
-      return v;
-    };
-    for(const auto& junction : junctions)
-      for(std::size_t i = 0; i < junction.sheet.size(); ++i) {
-        const vertex_descriptor a = find(junction.sheet[i]), b = find(junction.model[i]);
-        parent[a] = a;
-        parent[b] = b;
-        if(a != b)
-          parent[a] = b;
-      }
+    internal::Weld_classes<TriangleMesh> classes(tm_, junctions, "Tangential_flow_reconstruction_3");
     std::vector<vertex_descriptor> welded;
-    for(const auto& p : parent)
-      welded.push_back(p.first);
+    for(const auto& junction : junctions) {
+      welded.insert(welded.end(), junction.sheet.begin(), junction.sheet.end());
+      welded.insert(welded.end(), junction.model.begin(), junction.model.end());
+    }
     for(face_descriptor f : incident_faces(welded)) {
-      std::vector<vertex_descriptor> corners;
+      std::vector<std::size_t> corners;
       for(vertex_descriptor v : vertices_around_face(halfedge(f, tm_), tm_))
-        corners.push_back(find(v));
+        corners.push_back(classes.same.find(classes.of(v)));
       std::sort(corners.begin(), corners.end());
       if(std::adjacent_find(corners.begin(), corners.end()) != corners.end())
         return false;

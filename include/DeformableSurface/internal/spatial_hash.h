@@ -38,19 +38,13 @@ public:
 
   std::size_t size() const { return entries_.size(); }
 
-  // Sorts the elements inserted since the last query into their cells: queries from several
-  // threads at once must come after it (a query does it when needed, otherwise).
-  void prepare() const
-  {
-    if(!bucketed_up_to_date_)
-      bucket();
-  }
-
-  // Calls `f(id, squared_distance)` for every element within distance `r` of `q`.
+  // Calls `f(id, squared_distance)` for every element within distance `r` of `q` (the first query
+  // after an insertion sorts the elements into their cells: not from several threads at once).
   template <class Point, class Function>
   void for_each_near(const Point& q, double r, const Function& f) const
   {
-    prepare();
+    if(!bucketed_up_to_date_)
+      bucket();
     const double x = CGAL::to_double(q.x()), y = CGAL::to_double(q.y()), z = CGAL::to_double(q.z());
     const double r2 = r * r;
     for(std::int64_t i = coord(x - r); i <= coord(x + r); ++i)
