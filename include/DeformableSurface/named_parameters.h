@@ -31,6 +31,10 @@ CGAL_DS_NAMED_PARAMETER_TAG(maximum_gap_size_t, maximum_gap_size)
 CGAL_DS_NAMED_PARAMETER_TAG(number_of_seeds_t, number_of_seeds)
 CGAL_DS_NAMED_PARAMETER_TAG(speed_function_t, speed_function)
 CGAL_DS_NAMED_PARAMETER_TAG(number_of_refinement_levels_t, number_of_refinement_levels)
+CGAL_DS_NAMED_PARAMETER_TAG(spatial_scheme_t, spatial_scheme)
+CGAL_DS_NAMED_PARAMETER_TAG(narrow_band_width_t, narrow_band_width)
+CGAL_DS_NAMED_PARAMETER_TAG(cfl_number_t, cfl_number)
+CGAL_DS_NAMED_PARAMETER_TAG(convergence_tolerance_t, convergence_tolerance)
 #undef CGAL_DS_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -63,6 +67,8 @@ CGAL_DS_NAMED_PARAMETER_TAG(number_of_refinement_levels_t, number_of_refinement_
   | `target_edge_length(l)`, `collision_distance(d)`, `visited_distance(d)` | the resolution of a reconstruction, how close fronts meet, how close a point is flowed over | `Tangential_flow_reconstruction_3` |
   | `maximum_gap_size(d)` | gaps of the sampling up to this wide are bridged; wider ones are holes and borders of an open surface | `Tangential_flow_reconstruction_3` |
   | `number_of_seeds(n)`, `number_of_refinement_levels(n)` | seeds growing at once; levels of detail after the initial shape | `Tangential_flow_reconstruction_3` |
+  | `spatial_scheme(s)`, `narrow_band_width(w)` | the upwind scheme of a level set and the half width of its narrow band, in cells | `Level_set_2`, `Level_set_3` |
+  | `cfl_number(c)`, `convergence_tolerance(t)` | the fraction of the stable time step taken; the front change (RMS, in cells per step) under which a level set is stationary | `Level_set_2`, `Level_set_3` |
 */
 namespace parameters {
 
@@ -108,6 +114,10 @@ CGAL_DS_NAMED_PARAMETER(maximum_gap_size_t, maximum_gap_size)
 CGAL_DS_NAMED_PARAMETER(number_of_seeds_t, number_of_seeds)
 CGAL_DS_NAMED_PARAMETER(speed_function_t, speed_function)
 CGAL_DS_NAMED_PARAMETER(number_of_refinement_levels_t, number_of_refinement_levels)
+CGAL_DS_NAMED_PARAMETER(spatial_scheme_t, spatial_scheme)
+CGAL_DS_NAMED_PARAMETER(narrow_band_width_t, narrow_band_width)
+CGAL_DS_NAMED_PARAMETER(cfl_number_t, cfl_number)
+CGAL_DS_NAMED_PARAMETER(convergence_tolerance_t, convergence_tolerance)
 /// \endcond
 
 } // namespace parameters

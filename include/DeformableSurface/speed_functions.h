@@ -12,6 +12,7 @@
 #include <CGAL/number_utils.h>
 
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 namespace CGAL {
@@ -36,6 +37,62 @@ struct Front_point
 
 /*!
   \ingroup PkgDeformableSurfaceSpeeds
+
+  The state of a point of a planar front (a level set in 2D, a contour): `normal` is the outward
+  unit normal and `curvature` the curvature `k` of the contour, `-1/r` on a circle of radius `r`.
+*/
+template <class GeomTraits>
+struct Front_point_2
+{
+  typename GeomTraits::Point_2 position;  ///< where the front is
+  typename GeomTraits::Vector_2 normal;   ///< the unit normal along which `F` moves it
+  double curvature = 0;                   ///< the curvature `k` of the contour
+  double time = 0;                        ///< the evolution time
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceSpeeds
+
+  The split of a speed into the terms that a grid scheme discretizes differently:
+  `F = propagation + curvature_weight * curvature + advection * normal`. A `SpeedFunction` may
+  return it from `terms(q)`; a level set then upwinds the propagation, takes the curvature term with
+  central differences and upwinds the advection along `advection` (Osher-Sethian, Caselles-Kimmel-Sapiro).
+
+  \tparam Vector the vector type of the front point (`Vector_2` or `Vector_3`).
+*/
+template <class Vector>
+struct Speed_terms
+{
+  double propagation = 0;                  ///< the part of `F` that depends neither on the curvature nor on the normal
+  double curvature_weight = 0;             ///< the factor `b` of the curvature in `F`
+  Vector advection = Vector(CGAL::NULL_VECTOR); ///< the vector `a` whose dot product with the normal is in `F`
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+template <class FrontPoint>
+using Front_vector = std::decay_t<decltype(std::declval<const FrontPoint&>().normal)>;
+
+template <class Speed, class FrontPoint, class = void>
+struct Has_speed_terms : std::false_type {};
+template <class Speed, class FrontPoint>
+struct Has_speed_terms<Speed, FrontPoint,
+                       std::void_t<decltype(std::declval<const Speed&>().terms(std::declval<const FrontPoint&>()))> >
+  : std::true_type {};
+
+template <class FrontPoint>
+Speed_terms<Front_vector<FrontPoint> > speed_terms(double propagation, double curvature_weight)
+{
+  Speed_terms<Front_vector<FrontPoint> > t;
+  t.propagation = propagation;
+  t.curvature_weight = curvature_weight;
+  return t;
+}
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgDeformableSurfaceSpeeds
   \cgalModels `SpeedFunction`
   The constant speed `F = v` (a balloon force: `v > 0` inflates).
 */
@@ -51,6 +108,12 @@ public:
   /// `v`.
   template <class FrontPoint>
   double operator()(const FrontPoint&) const { return v_; }
+  /// The terms of `F`: all propagation.
+  template <class FrontPoint>
+  Speed_terms<internal::Front_vector<FrontPoint> > terms(const FrontPoint&) const
+  {
+    return internal::speed_terms<FrontPoint>(v_, 0);
+  }
 
 private:
   double v_;
@@ -73,6 +136,12 @@ public:
   /// `c H`.
   template <class FrontPoint>
   double operator()(const FrontPoint& q) const { return c_ * q.curvature; }
+  /// The terms of `F`: a curvature weight `c`.
+  template <class FrontPoint>
+  Speed_terms<internal::Front_vector<FrontPoint> > terms(const FrontPoint&) const
+  {
+    return internal::speed_terms<FrontPoint>(0, c_);
+  }
 
 private:
   double c_;
@@ -121,6 +190,13 @@ public:
   {
     return (this->v_ + q.curvature) * CGAL::to_double(this->g_.value(q.position));
   }
+  /// The terms of `F`: propagation `v g`, curvature weight `g`.
+  template <class FrontPoint>
+  Speed_terms<internal::Front_vector<FrontPoint> > terms(const FrontPoint& q) const
+  {
+    const double g = CGAL::to_double(this->g_.value(q.position));
+    return internal::speed_terms<FrontPoint>(this->v_ * g, g);
+  }
 };
 
 /*!
@@ -146,6 +222,15 @@ public:
   {
     const double g = CGAL::to_double(this->g_.value(q.position));
     return g * (this->v_ + q.curvature) - CGAL::to_double(this->g_.gradient(q.position) * q.normal);
+  }
+  /// The terms of `F`: propagation `v g`, curvature weight `g`, advection `-grad g`.
+  template <class FrontPoint>
+  Speed_terms<internal::Front_vector<FrontPoint> > terms(const FrontPoint& q) const
+  {
+    const double g = CGAL::to_double(this->g_.value(q.position));
+    auto t = internal::speed_terms<FrontPoint>(this->v_ * g, g);
+    t.advection = -this->g_.gradient(q.position);
+    return t;
   }
 };
 
@@ -175,6 +260,12 @@ public:
     const double x = CGAL::to_double(field_.value(q.position));
     return (x >= low_ && x <= high_) ? v_ : -v_;
   }
+  /// The terms of `F`: all propagation.
+  template <class FrontPoint>
+  Speed_terms<internal::Front_vector<FrontPoint> > terms(const FrontPoint& q) const
+  {
+    return internal::speed_terms<FrontPoint>((*this)(q), 0);
+  }
 
 private:
   ScalarField field_;
@@ -195,6 +286,18 @@ public:
   /// `a F1(q) + b F2(q)`.
   template <class FrontPoint>
   double operator()(const FrontPoint& q) const { return a_ * f1_(q) + b_ * f2_(q); }
+  /// The weighted sum of the terms of `F1` and `F2`; only when both have `terms()`.
+  template <class FrontPoint, class S1 = Speed1, class S2 = Speed2>
+  auto terms(const FrontPoint& q) const
+    -> decltype(std::declval<const S1&>().terms(q), std::declval<const S2&>().terms(q))
+  {
+    auto t1 = f1_.terms(q);
+    const auto t2 = f2_.terms(q);
+    t1.propagation = a_ * t1.propagation + b_ * t2.propagation;
+    t1.curvature_weight = a_ * t1.curvature_weight + b_ * t2.curvature_weight;
+    t1.advection = a_ * t1.advection + b_ * t2.advection;
+    return t1;
+  }
 
 private:
   Speed1 f1_;

@@ -241,6 +241,10 @@ private:
   {
     for(int a = 0; a < D; ++a) {
       double t = (p[a] - origin_[a]) / spacing_[a];
+      // a point at a sample (up to rounding) reads that sample alone
+      const double nearest = std::round(t);
+      if(std::abs(t - nearest) < 1e-9)
+        t = nearest;
       const double tmax = double(dims_[a] - 1);
       bool out = false;
       if(!(t > 0)) { // also catches NaN

@@ -1,0 +1,577 @@
+// Copyright (c) 2026 DeformableSurface contributors.
+#ifndef CGAL_DEFORMABLE_SURFACE_LEVEL_SET_H
+#define CGAL_DEFORMABLE_SURFACE_LEVEL_SET_H
+
+/// \file level_set.h
+/// The level-set method in 2D and 3D: `Level_set_2`, `Level_set_3` (narrow band, upwind or WENO
+/// steps, reinitialization by fast marching), and the extraction of the front as closed polylines
+/// (marching squares) or a closed manifold triangle mesh (marching cubes).
+
+#include <DeformableSurface/image_field_2.h>
+#include <DeformableSurface/image_field_3.h>
+#include <DeformableSurface/internal/level_set_engine.h>
+#include <DeformableSurface/internal/marching.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/tags.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Deformable_surface {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// The signed distance to a union of balls (centers, radii) at every sample; throws on a ball whose
+// center lies outside the grid or whose radius is not positive.
+template <class Engine>
+void initialize_from_balls(Engine& engine, const std::vector<std::pair<typename Engine::Coords, double> >& balls,
+                           const char* where, const char* what)
+{
+  constexpr int D = int(std::tuple_size<typename Engine::Coords>::value);
+  if(balls.empty())
+    throw_invalid_argument(where, std::string(what) + ": no seed given");
+  for(std::size_t s = 0; s < balls.size(); ++s) {
+    const auto& [c, r] = balls[s];
+    if(!(std::isfinite(r) && r > 0))
+      throw_invalid_argument(where, std::string(what) + ": seed " + std::to_string(s) + " has a non-positive radius");
+    if(!engine.contains(c))
+      throw_invalid_argument(where, std::string(what) + ": seed " + std::to_string(s) + " lies outside the grid");
+  }
+  engine.initialize(
+    [&](std::size_t l) {
+      const auto p = engine.position(engine.unravel(l));
+      double best = std::numeric_limits<double>::infinity();
+      for(const auto& [c, r] : balls) {
+        double d2 = 0;
+        for(int a = 0; a < D; ++a)
+          d2 += (p[a] - c[a]) * (p[a] - c[a]);
+        best = (std::min)(best, std::sqrt(d2) - r);
+      }
+      return best;
+    },
+    what, Engine::Interface::KEEP);
+}
+
+template <class Engine, class MaskRange>
+void initialize_from_mask(Engine& engine, const MaskRange& mask, const char* where)
+{
+  std::vector<double> values;
+  values.reserve(engine.size());
+  for(const auto& m : mask)
+    values.push_back(static_cast<bool>(m) ? -0.5 : 0.5);
+  if(values.size() != engine.size())
+    throw_invalid_argument(where, "initialize_from_mask: expected " + std::to_string(engine.size()) +
+                                    " mask values, got " + std::to_string(values.size()));
+  // a half-cell offset puts the front midway between an inside and an outside sample
+  const double h = (std::min)({engine.spacing()[0], engine.spacing()[1]});
+  engine.initialize([&](std::size_t l) { return values[l] * h; }, "initialize_from_mask", Engine::Interface::CROSSING);
+}
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgDeformableSurfaceModels
+
+  The level-set method in the plane (Osher-Sethian; Malladi-Sethian-Vemuri; Caselles-Kimmel-Sapiro):
+  a front `s(t) = {x | phi(x, t) = 0}` on a regular grid moved by `d phi/dt + F |grad phi| = 0`, with
+  `phi < 0` inside, the outward normal `n = grad phi / |grad phi|` and the curvature
+  `k = -div(n)` (`-1/r` on a circle of radius `r`), so that `F > 0` grows the region and the same
+  `SpeedFunction` drives an explicit front.
+
+  - **Narrow band**: `phi` is a signed distance in a band of `narrow_band_width` cells around the
+    front and `+-` a constant beyond; a step updates the band only, so its cost follows the front,
+    not the grid. The band is rebuilt (reinitialized to a signed distance by fast marching from the
+    samples next to the front, whose distance is interpolated linearly) whenever the front may have
+    moved by a cell, and at least every 20 steps.
+  - **Schemes**: the propagation term is upwinded (Osher-Sethian, first order, or fifth-order
+    HJ-WENO), the curvature term uses central differences, and the advection term of a speed with
+    `terms()` (the `-grad g . n` of the geodesic active contour) is upwinded along its vector. A speed
+    without `terms()` is linearized in the curvature.
+  - **Time step**: the CFL bound `cfl_number / max(|F0| / h + 4 |b| / h^2)` over the band, or a
+    fixed `time_step`.
+  - **Convergence**: a run stops when the RMS change of `phi` at the front (the samples within a
+    cell of it) stays under `convergence_tolerance` cells per step for 10 consecutive steps, when
+    the front vanishes, after `number_of_iterations` steps, or when the visitor says so.
+
+  The grid's samples are at `origin + (i sx, j sy)`; the samples outside the grid are taken as
+  outside the front when it is extracted, so every contour is closed.
+
+  \tparam GeomTraits a model of `Kernel`.
+  \tparam SpeedFunction a model of `SpeedFunction` called on `Front_point_2<GeomTraits>`.
+  \tparam Visitor a model of `Visitor`, called by `run()` after each step.
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+  `CGAL::Parallel_if_available_tag`: how the band's updates run. Results do not depend on it.
+*/
+template <class GeomTraits, class SpeedFunction, class Visitor = Default_visitor,
+          class ConcurrencyTag = CGAL::Parallel_if_available_tag>
+class Level_set_2
+{
+  using Engine = internal::Level_set_engine<2, GeomTraits, SpeedFunction, ConcurrencyTag>;
+
+public:
+  /// \name Types
+  /// @{
+  using Geom_traits = GeomTraits;          ///< the kernel
+  using Speed_function = SpeedFunction;    ///< the speed
+  using Point_2 = typename GeomTraits::Point_2;   ///< the point type
+  using Circle_2 = typename GeomTraits::Circle_2; ///< the seed type
+  using Polyline = std::vector<Point_2>;   ///< a closed polyline (the last point joins the first)
+  /// @}
+
+  /// \name Construction
+  /// @{
+
+  /*!
+    A level set on the grid of `dims` samples with sample spacing `spacing` and sample `(0, 0)` at
+    `origin`. The front is empty until an `initialize_from_...()` call.
+
+    \param np optional named parameters among:
+    \cgalNamedParamsBegin
+      \cgalParamNBegin{spatial_scheme}
+        \cgalParamDescription{the upwind scheme of the propagation and advection terms}
+        \cgalParamType{`Level_set_scheme`}
+        \cgalParamDefault{`Level_set_scheme::FIRST_ORDER_UPWIND`}
+      \cgalParamNEnd
+      \cgalParamNBegin{narrow_band_width}
+        \cgalParamDescription{the half width of the narrow band, in cells (at least 2, 4 for WENO)}
+        \cgalParamType{`double`}
+        \cgalParamDefault{3 (5 for WENO)}
+      \cgalParamNEnd
+      \cgalParamNBegin{cfl_number}
+        \cgalParamDescription{the fraction of the stable time step taken, in (0, 1]}
+        \cgalParamType{`double`}
+        \cgalParamDefault{0.5}
+      \cgalParamNEnd
+      \cgalParamNBegin{time_step}
+        \cgalParamDescription{a fixed time step instead of the CFL bound (0: the CFL bound)}
+        \cgalParamType{`double`}
+        \cgalParamDefault{0}
+      \cgalParamNEnd
+      \cgalParamNBegin{number_of_iterations}
+        \cgalParamDescription{the most steps `run()` takes (0: until the front is stationary, at most 10000)}
+        \cgalParamType{`unsigned int`}
+        \cgalParamDefault{0}
+      \cgalParamNEnd
+      \cgalParamNBegin{convergence_tolerance}
+        \cgalParamDescription{the RMS change of `phi` at the front, in cells per step, under which the front is stationary}
+        \cgalParamType{`double`}
+        \cgalParamDefault{0.001}
+      \cgalParamNEnd
+      \cgalParamNBegin{visitor}
+        \cgalParamDescription{the visitor `run()` calls}
+        \cgalParamType{`Visitor`}
+        \cgalParamDefault{`Visitor()`}
+      \cgalParamNEnd
+    \cgalNamedParamsEnd
+    \throws std::invalid_argument on an empty grid, a non-positive spacing or a parameter out of range.
+  */
+  template <class NamedParameters = parameters::Default_named_parameters>
+  Level_set_2(const std::array<std::size_t, 2>& dims, const std::array<double, 2>& spacing, const Point_2& origin,
+              SpeedFunction speed, const NamedParameters& np = parameters::default_values())
+    : engine_(dims, spacing, Dim::coords(origin), std::move(speed), np, "Level_set_2"),
+      visitor_(parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::visitor), Visitor()))
+  {}
+
+  /// A level set on the pixel grid of `image` (same dimensions, spacing and origin).
+  template <class NamedParameters = parameters::Default_named_parameters>
+  Level_set_2(const Image_field_2<GeomTraits>& image, SpeedFunction speed,
+              const NamedParameters& np = parameters::default_values())
+    : Level_set_2(image.dimensions(), image.spacing(), image.origin(), std::move(speed), np)
+  {}
+  /// @}
+
+  /// \name Initialization
+  /// Each sets `phi` to the signed distance to the initial front in the band and resets the time.
+  /// @{
+
+  /// The union of the disks `circles`. \throws std::invalid_argument when there is no circle, a
+  /// center lies outside the grid, or the disks hold no sample (or every sample).
+  template <class CircleRange>
+  void initialize_from_circles(const CircleRange& circles)
+  {
+    std::vector<std::pair<Coords, double> > balls;
+    for(const auto& c : circles)
+      balls.emplace_back(Dim::coords(c.center()), std::sqrt(CGAL::to_double(c.squared_radius())));
+    internal::initialize_from_balls(engine_, balls, "Level_set_2", "initialize_from_circles");
+  }
+
+  /// The region of the samples whose `mask` value (x-fastest, one per sample) converts to `true`;
+  /// the front passes midway between an inside and an outside sample.
+  /// \throws std::invalid_argument on a size mismatch or an empty or full mask.
+  template <class MaskRange>
+  void initialize_from_mask(const MaskRange& mask)
+  {
+    internal::initialize_from_mask(engine_, mask, "Level_set_2");
+  }
+
+  /// The zero level of `f(Point_2)` (negative inside), sampled on the grid.
+  /// \throws std::invalid_argument when a value is NaN or the front is empty.
+  template <class Function>
+  void initialize_from_function(const Function& f)
+  {
+    engine_.initialize([&](std::size_t l) { return double(f(Dim::point(engine_.position(engine_.unravel(l))))); },
+                       "initialize_from_function");
+  }
+  /// @}
+
+  /// \name Evolution
+  /// @{
+
+  /// One step of the evolution; `false` when the front is stationary or has vanished.
+  bool step() { return engine_.step(); }
+
+  /// Steps until the front is stationary, vanishes, `number_of_iterations` steps are done or the
+  /// visitor returns `false`.
+  Level_set_status run() { return engine_.run(visitor_); }
+
+  /// Rebuilds the band as a signed distance to the current front.
+  void reinitialize() { engine_.reinitialize(); }
+
+  /// The state reached so far.
+  Level_set_status status() const
+  {
+    Level_set_status s;
+    engine_.fill(s);
+    return s;
+  }
+  /// @}
+
+  /// \name Access
+  /// @{
+
+  /// The number of samples along x and y.
+  const std::array<std::size_t, 2>& dimensions() const { return engine_.dims(); }
+  /// The sample spacing.
+  const std::array<double, 2>& spacing() const { return engine_.spacing(); }
+  /// The position of sample `(i, j)`.
+  Point_2 sample_position(std::size_t i, std::size_t j) const { return Dim::point(engine_.position({i, j})); }
+  /// `phi` at sample `(i, j)`: the signed distance in the band, `+-` a constant beyond.
+  double value(std::size_t i, std::size_t j) const { return engine_.values()[engine_.linear({i, j})]; }
+  /// `phi` at every sample, x-fastest.
+  const std::vector<double>& values() const { return engine_.values(); }
+  /// The samples of the narrow band, as indices into `values()`.
+  const std::vector<std::size_t>& band() const { return engine_.band(); }
+  /// The evolution time reached.
+  double time() const { return engine_.time(); }
+  /// The speed.
+  const SpeedFunction& speed() const { return engine_.speed(); }
+  /// @}
+
+  /// \name Extraction
+  /// @{
+
+  /// The front as closed polylines (marching squares with the asymptotic decider), each
+  /// counter-clockwise around the inside (clockwise around a hole), appended to `out`.
+  void extract_contours(std::vector<Polyline>& out) const
+  {
+    std::vector<std::array<double, 2> > points;
+    std::vector<std::vector<std::size_t> > loops;
+    internal::marching_squares(engine_.dims(), engine_.spacing(), engine_.origin(), engine_.values(),
+                               engine_.far_value(), points, loops);
+    for(const auto& loop : loops) {
+      Polyline polyline;
+      polyline.reserve(loop.size());
+      for(std::size_t v : loop)
+        polyline.push_back(Dim::point(points[v]));
+      out.push_back(std::move(polyline));
+    }
+  }
+  /// @}
+
+private:
+  using Dim = typename Engine::Dim;
+  using Coords = typename Engine::Coords;
+  Engine engine_;
+  Visitor visitor_;
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceModels
+
+  The level-set method in space (Osher-Sethian; Malladi-Sethian-Vemuri; Caselles-Kimmel-Sapiro; the
+  narrow band of Adalsteinsson-Sethian), the 3D counterpart of `Level_set_2` with the same numerics:
+  `d phi/dt + F |grad phi| = 0`, `phi < 0` inside, `n = grad phi / |grad phi|`, `H = -div(n) / 2`
+  (`-1/r` on a sphere of radius `r`), so `F > 0` grows the region and the same `SpeedFunction`
+  drives an explicit surface. See `Level_set_2` for the band, the schemes, the time step and the
+  convergence test, which are the same here (the CFL bound is `cfl_number / max(|F0| / h + 3 |b| / h^2)`).
+
+  The grid is a regular grid with its own spacing along each axis, for example an image's
+  (`Image_field_3`, CGAL's `Image_3` convention: voxel `(i, j, k)` at `origin + (i vx, j vy, k vz)`).
+
+  \tparam GeomTraits a model of `Kernel`.
+  \tparam SpeedFunction a model of `SpeedFunction` called on `Front_point<GeomTraits>`.
+  \tparam Visitor a model of `Visitor`, called by `run()` after each step.
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+  `CGAL::Parallel_if_available_tag`. Results do not depend on it.
+*/
+template <class GeomTraits, class SpeedFunction, class Visitor = Default_visitor,
+          class ConcurrencyTag = CGAL::Parallel_if_available_tag>
+class Level_set_3
+{
+  using Engine = internal::Level_set_engine<3, GeomTraits, SpeedFunction, ConcurrencyTag>;
+
+public:
+  /// \name Types
+  /// @{
+  using Geom_traits = GeomTraits;          ///< the kernel
+  using Speed_function = SpeedFunction;    ///< the speed
+  using Point_3 = typename GeomTraits::Point_3;   ///< the point type
+  using Sphere_3 = typename GeomTraits::Sphere_3; ///< the seed type
+  /// @}
+
+  /// \name Construction
+  /// @{
+
+  /// A level set on the grid of `dims` samples with spacing `spacing` and sample `(0, 0, 0)` at
+  /// `origin`; `np` takes the named parameters of `Level_set_2`'s constructor.
+  /// \throws std::invalid_argument on an empty grid, a non-positive spacing or a parameter out of range.
+  template <class NamedParameters = parameters::Default_named_parameters>
+  Level_set_3(const std::array<std::size_t, 3>& dims, const std::array<double, 3>& spacing, const Point_3& origin,
+              SpeedFunction speed, const NamedParameters& np = parameters::default_values())
+    : engine_(dims, spacing, Dim::coords(origin), std::move(speed), np, "Level_set_3"),
+      visitor_(parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::visitor), Visitor()))
+  {}
+
+  /// A level set on the voxel grid of `image` (same dimensions, voxel size and origin).
+  template <class NamedParameters = parameters::Default_named_parameters>
+  Level_set_3(const Image_field_3<GeomTraits>& image, SpeedFunction speed,
+              const NamedParameters& np = parameters::default_values())
+    : Level_set_3(image.dimensions(), image.spacing(), image.origin(), std::move(speed), np)
+  {}
+  /// @}
+
+  /// \name Initialization
+  /// Each sets `phi` to the signed distance to the initial front in the band and resets the time.
+  /// @{
+
+  /// The union of the balls `spheres`. \throws std::invalid_argument when there is no sphere, a
+  /// center lies outside the grid, or the balls hold no sample (or every sample).
+  template <class SphereRange>
+  void initialize_from_spheres(const SphereRange& spheres)
+  {
+    std::vector<std::pair<Coords, double> > balls;
+    for(const auto& s : spheres)
+      balls.emplace_back(Dim::coords(s.center()), std::sqrt(CGAL::to_double(s.squared_radius())));
+    internal::initialize_from_balls(engine_, balls, "Level_set_3", "initialize_from_spheres");
+  }
+
+  /// The region of the samples whose `mask` value (x-fastest, one per sample) converts to `true`.
+  /// \throws std::invalid_argument on a size mismatch or an empty or full mask.
+  template <class MaskRange>
+  void initialize_from_mask(const MaskRange& mask)
+  {
+    internal::initialize_from_mask(engine_, mask, "Level_set_3");
+  }
+
+  /// The zero level of `f(Point_3)` (negative inside), sampled on the grid.
+  /// \throws std::invalid_argument when a value is NaN or the front is empty.
+  template <class Function>
+  void initialize_from_function(const Function& f)
+  {
+    engine_.initialize([&](std::size_t l) { return double(f(Dim::point(engine_.position(engine_.unravel(l))))); },
+                       "initialize_from_function");
+  }
+
+  /*!
+    The volume bounded by the closed triangle mesh `tm`: the signed distance through CGAL's AABB tree
+    (`squared_distance()`) and `Side_of_triangle_mesh` at the samples within a band of the surface;
+    the other samples take the side of the region of samples they are connected to.
+
+    \tparam TriangleMesh a model of `FaceListGraph` with a `vertex_point` map of points of `GeomTraits`.
+    \throws std::invalid_argument when `tm` is empty, not a closed triangle mesh, or holds no sample.
+  */
+  template <class TriangleMesh>
+  void initialize_from_mesh(const TriangleMesh& tm)
+  {
+    constexpr const char* what = "initialize_from_mesh";
+    if(faces(tm).empty())
+      internal::throw_invalid_argument("Level_set_3", std::string(what) + ": the mesh is empty");
+    if(!CGAL::is_triangle_mesh(tm) || !CGAL::is_closed(tm))
+      internal::throw_invalid_argument("Level_set_3", std::string(what) + ": the mesh must be a closed triangle mesh");
+    using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh>;
+    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<GeomTraits, Primitive> >;
+    Tree tree(faces(tm).first, faces(tm).second, tm);
+    tree.accelerate_distance_queries();
+    CGAL::Side_of_triangle_mesh<TriangleMesh, GeomTraits> side(tree);
+
+    const auto& dims = engine_.dims();
+    const auto& h = engine_.spacing();
+    const std::size_t n = engine_.size();
+    // the samples within a cell and a half of a face's box get the exact signed distance
+    std::vector<double> values(n, std::numeric_limits<double>::quiet_NaN());
+    std::vector<std::size_t> near;
+    const auto vpm = get(CGAL::vertex_point, tm);
+    for(auto f : faces(tm)) {
+      std::array<double, 3> lo, hi;
+      lo.fill(std::numeric_limits<double>::infinity());
+      hi.fill(-std::numeric_limits<double>::infinity());
+      for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
+        const auto c = Dim::coords(get(vpm, v));
+        for(int a = 0; a < 3; ++a) {
+          lo[a] = (std::min)(lo[a], c[a]);
+          hi[a] = (std::max)(hi[a], c[a]);
+        }
+      }
+      std::array<std::size_t, 3> i0, i1;
+      bool empty = false;
+      for(int a = 0; a < 3; ++a) {
+        const double t0 = std::floor((lo[a] - engine_.origin()[a]) / h[a] - 1.5);
+        const double t1 = std::ceil((hi[a] - engine_.origin()[a]) / h[a] + 1.5);
+        if(!(t1 >= 0 && t0 <= double(dims[a] - 1))) {
+          empty = true;
+          break;
+        }
+        i0[a] = std::size_t((std::max)(t0, 0.0));
+        i1[a] = std::size_t((std::min)(t1, double(dims[a] - 1)));
+      }
+      if(empty)
+        continue;
+      for(std::size_t k = i0[2]; k <= i1[2]; ++k)
+        for(std::size_t j = i0[1]; j <= i1[1]; ++j)
+          for(std::size_t i = i0[0]; i <= i1[0]; ++i) {
+            const std::size_t l = engine_.linear({i, j, k});
+            if(std::isnan(values[l])) {
+              values[l] = 0; // marked; computed below
+              near.push_back(l);
+            }
+          }
+    }
+    internal::parallel_for<ConcurrencyTag>(near.size(), [&](std::size_t s) {
+      const std::size_t l = near[s];
+      const Point_3 p = Dim::point(engine_.position(engine_.unravel(l)));
+      const double d = std::sqrt(CGAL::to_double(tree.squared_distance(p)));
+      values[l] = side(p) == CGAL::ON_BOUNDED_SIDE ? -d : d;
+    }, 64);
+    // the other samples: one side test per connected region of them
+    std::vector<std::size_t> queue;
+    for(std::size_t l0 = 0; l0 < n; ++l0) {
+      if(!std::isnan(values[l0]))
+        continue;
+      const Point_3 p = Dim::point(engine_.position(engine_.unravel(l0)));
+      const double sign = side(p) == CGAL::ON_BOUNDED_SIDE ? -1 : 1;
+      const double far = sign * engine_.far_value();
+      values[l0] = far;
+      queue.assign(1, l0);
+      while(!queue.empty()) {
+        const std::size_t l = queue.back();
+        queue.pop_back();
+        const auto idx = engine_.unravel(l);
+        for(int a = 0; a < 3; ++a)
+          for(long o : {-1L, 1L}) {
+            const long t = long(idx[a]) + o;
+            if(t < 0 || t >= long(dims[a]))
+              continue;
+            auto nb = idx;
+            nb[a] = std::size_t(t);
+            const std::size_t m = engine_.linear(nb);
+            if(std::isnan(values[m])) {
+              values[m] = far;
+              queue.push_back(m);
+            }
+          }
+      }
+    }
+    engine_.initialize([&](std::size_t l) { return values[l]; }, what, Engine::Interface::KEEP);
+  }
+  /// @}
+
+  /// \name Evolution
+  /// @{
+
+  /// One step of the evolution; `false` when the front is stationary or has vanished.
+  bool step() { return engine_.step(); }
+
+  /// Steps until the front is stationary, vanishes, `number_of_iterations` steps are done or the
+  /// visitor returns `false`.
+  Level_set_status run() { return engine_.run(visitor_); }
+
+  /// Rebuilds the band as a signed distance to the current front.
+  void reinitialize() { engine_.reinitialize(); }
+
+  /// The state reached so far.
+  Level_set_status status() const
+  {
+    Level_set_status s;
+    engine_.fill(s);
+    return s;
+  }
+  /// @}
+
+  /// \name Access
+  /// @{
+
+  /// The number of samples along x, y and z.
+  const std::array<std::size_t, 3>& dimensions() const { return engine_.dims(); }
+  /// The sample spacing.
+  const std::array<double, 3>& spacing() const { return engine_.spacing(); }
+  /// The position of sample `(i, j, k)`.
+  Point_3 sample_position(std::size_t i, std::size_t j, std::size_t k) const
+  {
+    return Dim::point(engine_.position({i, j, k}));
+  }
+  /// `phi` at sample `(i, j, k)`: the signed distance in the band, `+-` a constant beyond.
+  double value(std::size_t i, std::size_t j, std::size_t k) const { return engine_.values()[engine_.linear({i, j, k})]; }
+  /// `phi` at every sample, x-fastest.
+  const std::vector<double>& values() const { return engine_.values(); }
+  /// The samples of the narrow band, as indices into `values()`.
+  const std::vector<std::size_t>& band() const { return engine_.band(); }
+  /// The evolution time reached.
+  double time() const { return engine_.time(); }
+  /// The speed.
+  const SpeedFunction& speed() const { return engine_.speed(); }
+  /// @}
+
+  /// \name Extraction
+  /// @{
+
+  /*!
+    Adds the front to `mesh` as a closed, manifold triangle mesh oriented outward (marching cubes
+    with the asymptotic decider on ambiguous faces; one vertex per crossed grid edge, no degenerate
+    face). The samples outside the grid count as outside, so the mesh is closed even where the front
+    touches the grid's border.
+
+    \tparam FaceGraph a model of `MutableFaceGraph` with a `vertex_point` map.
+  */
+  template <class FaceGraph>
+  void extract_surface(FaceGraph& mesh) const
+  {
+    std::vector<std::array<double, 3> > coords;
+    std::vector<std::array<std::size_t, 3> > triangles;
+    internal::marching_cubes(engine_.dims(), engine_.spacing(), engine_.origin(), engine_.values(),
+                             engine_.far_value(), coords, triangles);
+    using Mesh_point = typename boost::property_traits<
+      typename boost::property_map<FaceGraph, CGAL::vertex_point_t>::type>::value_type;
+    std::vector<Mesh_point> points;
+    points.reserve(coords.size());
+    for(const auto& c : coords)
+      points.emplace_back(c[0], c[1], c[2]);
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, mesh);
+  }
+  /// @}
+
+private:
+  using Dim = typename Engine::Dim;
+  using Coords = typename Engine::Coords;
+  Engine engine_;
+  Visitor visitor_;
+};
+
+} // namespace Deformable_surface
+} // namespace CGAL
+
+#endif
