@@ -13,7 +13,7 @@ packages=(
   build-essential cmake ccache
   libcgal-dev libcgal-demo libeigen3-dev libboost-dev libtbb-dev libgmp-dev libmpfr-dev zlib1g-dev
   catch2 doxygen
-  python3-matplotlib python3-numpy
+  python3-matplotlib python3-numpy python3-skimage
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -33,6 +33,11 @@ if [ ! -f data/.extracted ] || [ "$archive" -nt data/.extracted ]; then
   echo "setup: extracting $archive into data/" >&2
   tar xzf "$archive" -C "$root"
   touch data/.extracted
+fi
+# a 2D sample picture, shipped with scikit-image (the 2D level-set example's default)
+coins=/usr/lib/python3/dist-packages/skimage/data/coins.png
+if [ -f "$coins" ] && [ ! -f data/images/coins.png ]; then
+  cp "$coins" data/images/coins.png
 fi
 
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.ccache}

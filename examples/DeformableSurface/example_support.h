@@ -56,6 +56,7 @@ public:
           if(i + 1 >= argc)
             throw std::invalid_argument("option '" + a + "' needs a value " + o->value_name);
           values_[name] = argv[++i];
+          repeated_[name].push_back(values_[name]);
         }
       } else {
         positional_.push_back(a);
@@ -77,6 +78,12 @@ public:
       return it->second;
     const Option* o = find(name);
     return o ? o->default_value : std::string();
+  }
+  /// Every value given to a repeatable option, in order (empty when not given).
+  std::vector<std::string> get_all(const std::string& name) const
+  {
+    const auto it = repeated_.find(name);
+    return it != repeated_.end() ? it->second : std::vector<std::string>();
   }
   template <class T>
   T get_as(const std::string& name) const
@@ -113,6 +120,7 @@ private:
   std::vector<Option> options_;
   std::vector<std::string> positional_;
   std::map<std::string, std::string> values_;
+  std::map<std::string, std::vector<std::string> > repeated_;
 };
 
 /// A wall-clock timer for the `seconds=` keys.

@@ -140,6 +140,10 @@ public:
     A level set on the grid of `dims` samples with sample spacing `spacing` and sample `(0, 0)` at
     `origin`. The front is empty until an `initialize_from_...()` call.
 
+    \param dims the number of samples along x and y
+    \param spacing the distance between two samples along x and y
+    \param origin the position of sample `(0, 0)`
+    \param speed the speed `F`
     \param np optional named parameters among:
     \cgalNamedParamsBegin
       \cgalParamNBegin{spatial_scheme}
@@ -184,7 +188,7 @@ public:
   Level_set_2(const std::array<std::size_t, 2>& dims, const std::array<double, 2>& spacing, const Point_2& origin,
               SpeedFunction speed, const NamedParameters& np = parameters::default_values())
     : engine_(dims, spacing, Dim::coords(origin), std::move(speed), np, "Level_set_2"),
-      visitor_(parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::visitor), Visitor()))
+      visitor_(internal::visitor_parameter<Visitor>(np))
   {}
 
   /// A level set on the pixel grid of `image` (same dimensions, spacing and origin).
@@ -344,7 +348,7 @@ public:
   Level_set_3(const std::array<std::size_t, 3>& dims, const std::array<double, 3>& spacing, const Point_3& origin,
               SpeedFunction speed, const NamedParameters& np = parameters::default_values())
     : engine_(dims, spacing, Dim::coords(origin), std::move(speed), np, "Level_set_3"),
-      visitor_(parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::visitor), Visitor()))
+      visitor_(internal::visitor_parameter<Visitor>(np))
   {}
 
   /// A level set on the voxel grid of `image` (same dimensions, voxel size and origin).

@@ -85,6 +85,17 @@ struct Level_set_dimension<GeomTraits, 3>
   }
 };
 
+// The `visitor` named parameter, or a default-constructed Visitor when none is given (so that a
+// std::reference_wrapper visitor needs no default).
+template <class Visitor, class NamedParameters>
+Visitor visitor_parameter(const NamedParameters& np)
+{
+  if constexpr(parameters::is_default_parameter<NamedParameters, CGAL::internal_np::visitor_t>::value)
+    return Visitor();
+  else
+    return Visitor(parameters::get_parameter(np, CGAL::internal_np::visitor));
+}
+
 // The one-sided HJ-WENO5 derivative from the five differences v1..v5 (Jiang-Peng).
 inline double weno5(double v1, double v2, double v3, double v4, double v5)
 {
@@ -133,6 +144,8 @@ public:
       stride_[a] = n;
       n *= dims_[a];
     }
+    for(int a = 0; a < D; ++a)
+      inv_spacing_[a] = 1 / spacing_[a];
     hmin_ = *std::min_element(spacing_.begin(), spacing_.end());
     hmax_ = *std::max_element(spacing_.begin(), spacing_.end());
     scheme_ = choose_parameter(get_parameter(np, internal_np::spatial_scheme), Level_set_scheme::FIRST_ORDER_UPWIND);
@@ -269,7 +282,8 @@ public:
     for(std::size_t i = 0; i < n; ++i) {
       double& p = phi_[band_[i]];
       const double d = -dt * rate_[i];
-      max_change = (std::max)(max_change, std::abs(d));
+      if(std::abs(p) <= 2 * hmin_) // the front's motion decides when the band is rebuilt
+        max_change = (std::max)(max_change, std::abs(d));
       p = std::clamp(p + d, -far_, far_);
     }
     time_ += dt;
@@ -345,42 +359,61 @@ public:
   bool has_vanished() const { return vanished_; }
 
 private:
-  // phi at sample idx + o e_a, the index clamped to the grid (the field is extended by replication)
+  // phi at sample idx + o e_a, the index clamped to the grid (the field is extended by replication);
+  // `interior` samples are at least 3 samples from the grid's border and need no clamping
+  template <bool interior>
   double shifted(std::size_t l, const Index& idx, int a, long o) const
   {
+    if constexpr(interior)
+      return phi_[std::size_t(long(l) + o * long(stride_[a]))];
     const long t = std::clamp(long(idx[a]) + o, 0L, long(dims_[a]) - 1);
     return phi_[std::size_t(long(l) + (t - long(idx[a])) * long(stride_[a]))];
   }
+  template <bool interior>
   double shifted2(std::size_t l, const Index& idx, int a, long oa, int b, long ob) const
   {
+    if constexpr(interior)
+      return phi_[std::size_t(long(l) + oa * long(stride_[a]) + ob * long(stride_[b]))];
     const long ta = std::clamp(long(idx[a]) + oa, 0L, long(dims_[a]) - 1);
     const long tb = std::clamp(long(idx[b]) + ob, 0L, long(dims_[b]) - 1);
     return phi_[std::size_t(long(l) + (ta - long(idx[a])) * long(stride_[a]) + (tb - long(idx[b])) * long(stride_[b]))];
   }
 
-  // The rate d(phi)/dt = -rate_[i] of band sample i and the bound of its stable time step.
   void evaluate(std::size_t i)
   {
     const std::size_t l = band_[i];
     const Index idx = unravel(l);
+    bool interior = true;
+    for(int a = 0; a < D; ++a)
+      interior = interior && idx[a] >= 3 && idx[a] + 3 < dims_[a];
+    if(interior)
+      evaluate<true>(i, l, idx);
+    else
+      evaluate<false>(i, l, idx);
+  }
+
+  // The rate d(phi)/dt = -rate_[i] of band sample i and the bound of its stable time step.
+  template <bool interior>
+  void evaluate(std::size_t i, std::size_t l, const Index& idx)
+  {
     const double p0 = phi_[l];
     Coords dm, dp, c, cc;
     for(int a = 0; a < D; ++a) {
-      const double h = spacing_[a];
-      const double m1 = shifted(l, idx, a, -1), p1 = shifted(l, idx, a, 1);
+      const double ih = inv_spacing_[a];
+      const double m1 = shifted<interior>(l, idx, a, -1), p1 = shifted<interior>(l, idx, a, 1);
       if(scheme_ == Level_set_scheme::WENO5) {
-        const double m3 = shifted(l, idx, a, -3), m2 = shifted(l, idx, a, -2);
-        const double p2 = shifted(l, idx, a, 2), p3 = shifted(l, idx, a, 3);
-        const double d1 = (m2 - m3) / h, d2 = (m1 - m2) / h, d3 = (p0 - m1) / h, d4 = (p1 - p0) / h,
-                     d5 = (p2 - p1) / h, d6 = (p3 - p2) / h;
+        const double m3 = shifted<interior>(l, idx, a, -3), m2 = shifted<interior>(l, idx, a, -2);
+        const double p2 = shifted<interior>(l, idx, a, 2), p3 = shifted<interior>(l, idx, a, 3);
+        const double d1 = (m2 - m3) * ih, d2 = (m1 - m2) * ih, d3 = (p0 - m1) * ih, d4 = (p1 - p0) * ih,
+                     d5 = (p2 - p1) * ih, d6 = (p3 - p2) * ih;
         dm[a] = weno5(d1, d2, d3, d4, d5);
         dp[a] = weno5(d6, d5, d4, d3, d2);
       } else {
-        dm[a] = (p0 - m1) / h;
-        dp[a] = (p1 - p0) / h;
+        dm[a] = (p0 - m1) * ih;
+        dp[a] = (p1 - p0) * ih;
       }
-      c[a] = (p1 - m1) / (2 * h);
-      cc[a] = (p1 - 2 * p0 + m1) / (h * h);
+      c[a] = 0.5 * (p1 - m1) * ih;
+      cc[a] = (p1 - 2 * p0 + m1) * ih * ih;
     }
     double g2 = 0;
     for(int a = 0; a < D; ++a)
@@ -401,9 +434,9 @@ private:
         num += cc[a] * (g2 - c[a] * c[a]);
       for(int a = 0; a < D; ++a)
         for(int b = a + 1; b < D; ++b) {
-          const double cab = (shifted2(l, idx, a, 1, b, 1) - shifted2(l, idx, a, 1, b, -1) -
-                              shifted2(l, idx, a, -1, b, 1) + shifted2(l, idx, a, -1, b, -1)) /
-                             (4 * spacing_[a] * spacing_[b]);
+          const double cab = (shifted2<interior>(l, idx, a, 1, b, 1) - shifted2<interior>(l, idx, a, 1, b, -1) -
+                              shifted2<interior>(l, idx, a, -1, b, 1) + shifted2<interior>(l, idx, a, -1, b, -1)) *
+                             (0.25 * inv_spacing_[a] * inv_spacing_[b]);
           num -= 2 * c[a] * c[b] * cab;
         }
       const double div = std::clamp(num / (g2 * gn), -max_div, max_div);
@@ -699,7 +732,7 @@ private:
 
   const char* where_;
   Index dims_{};
-  Coords spacing_{}, origin_{};
+  Coords spacing_{}, origin_{}, inv_spacing_{};
   Index stride_{};
   double hmin_ = 1, hmax_ = 1;
   Speed speed_;

@@ -86,6 +86,8 @@ public:
     Index base;
     Coords frac;
     locate(p, base, frac, nullptr);
+    if(at_sample(frac))
+      return at(base);
     double v = 0;
     for(unsigned c = 0; c < (1u << D); ++c) {
       double w = 1;
@@ -141,23 +143,27 @@ public:
     std::array<bool, D> outside;
     locate(p, base, frac, &outside);
     Coords g;
-    g.fill(0);
-    for(unsigned c = 0; c < (1u << D); ++c) {
-      double w = 1;
-      Index i = base;
-      for(int a = 0; a < D; ++a) {
-        if(c & (1u << a)) {
-          w *= frac[a];
-          i[a] = (std::min)(i[a] + 1, dims_[a] - 1);
-        } else {
-          w *= 1 - frac[a];
+    if(at_sample(frac)) {
+      g = sample_gradient(base);
+    } else {
+      g.fill(0);
+      for(unsigned c = 0; c < (1u << D); ++c) {
+        double w = 1;
+        Index i = base;
+        for(int a = 0; a < D; ++a) {
+          if(c & (1u << a)) {
+            w *= frac[a];
+            i[a] = (std::min)(i[a] + 1, dims_[a] - 1);
+          } else {
+            w *= 1 - frac[a];
+          }
         }
+        if(w == 0)
+          continue;
+        const Coords gi = sample_gradient(i);
+        for(int a = 0; a < D; ++a)
+          g[a] += w * gi[a];
       }
-      if(w == 0)
-        continue;
-      const Coords gi = sample_gradient(i);
-      for(int a = 0; a < D; ++a)
-        g[a] += w * gi[a];
     }
     for(int a = 0; a < D; ++a)
       if(outside[a])
@@ -236,6 +242,14 @@ public:
   }
 
 private:
+  static bool at_sample(const Coords& frac)
+  {
+    for(int a = 0; a < D; ++a)
+      if(frac[a] != 0)
+        return false;
+    return true;
+  }
+
   // The cell of p (clamped to the box) and the fractional position in it.
   void locate(const Coords& p, Index& base, Coords& frac, std::array<bool, D>* outside) const
   {

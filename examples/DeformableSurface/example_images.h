@@ -1,0 +1,224 @@
+// Shared plumbing of the image examples: reading a gray-level picture (PGM, or 8-bit PNG through
+// zlib) and writing an RGB picture as PNG, with no image library.
+#ifndef DS_EXAMPLE_IMAGES_H
+#define DS_EXAMPLE_IMAGES_H
+
+#include "example_support.h"
+
+#include <zlib.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ds_example {
+
+/// A gray-level picture: `pixels[i + width * j]`, row j = 0 at the top of the file.
+struct Gray_image
+{
+  std::size_t width = 0, height = 0;
+  std::vector<double> pixels;
+};
+
+namespace detail {
+
+inline std::uint32_t be32(const unsigned char* p)
+{
+  return std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 | std::uint32_t(p[3]);
+}
+
+inline Gray_image read_pgm(const std::string& path, const std::string& bytes)
+{
+  std::istringstream is(bytes);
+  std::string magic;
+  is >> magic;
+  auto next_number = [&]() {
+    while(is >> std::ws && is.peek() == '#') {
+      std::string comment;
+      std::getline(is, comment);
+    }
+    long v = -1;
+    if(!(is >> v) || v <= 0)
+      throw std::runtime_error("'" + path + "' is not a valid PGM file");
+    return std::size_t(v);
+  };
+  if(magic != "P2" && magic != "P5")
+    throw std::runtime_error("'" + path + "' is not a PGM file (P2 or P5)");
+  Gray_image im;
+  im.width = next_number();
+  im.height = next_number();
+  const std::size_t maxval = next_number();
+  const std::size_t n = im.width * im.height;
+  im.pixels.resize(n);
+  if(magic == "P2") {
+    for(double& v : im.pixels)
+      if(!(is >> v))
+        throw std::runtime_error("'" + path + "' is truncated");
+    return im;
+  }
+  is.get(); // the single whitespace before the raster
+  const std::size_t bpp = maxval > 255 ? 2 : 1;
+  std::string raster(n * bpp, '\0');
+  if(!is.read(&raster[0], std::streamsize(raster.size())))
+    throw std::runtime_error("'" + path + "' is truncated");
+  for(std::size_t i = 0; i < n; ++i) {
+    const auto* p = reinterpret_cast<const unsigned char*>(raster.data()) + i * bpp;
+    im.pixels[i] = bpp == 1 ? double(p[0]) : double(p[0] << 8 | p[1]);
+  }
+  return im;
+}
+
+inline Gray_image read_png(const std::string& path, const std::string& bytes)
+{
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const std::size_t size = bytes.size();
+  auto bad = [&](const std::string& why) { return std::runtime_error("'" + path + "': " + why); };
+  std::size_t pos = 8;
+  std::uint32_t width = 0, height = 0;
+  int depth = 0, color = -1, interlace = 0;
+  std::string idat;
+  while(pos + 12 <= size) {
+    const std::uint32_t length = be32(data + pos);
+    const std::string type(bytes, pos + 4, 4);
+    if(pos + 12 + length > size)
+      throw bad("truncated PNG chunk");
+    const unsigned char* body = data + pos + 8;
+    if(type == "IHDR") {
+      width = be32(body);
+      height = be32(body + 4);
+      depth = body[8];
+      color = body[9];
+      interlace = body[12];
+    } else if(type == "IDAT") {
+      idat.append(reinterpret_cast<const char*>(body), length);
+    } else if(type == "IEND") {
+      break;
+    }
+    pos += 12 + length;
+  }
+  const int channels = color == 0 ? 1 : color == 2 ? 3 : color == 4 ? 2 : color == 6 ? 4 : 0;
+  if(width == 0 || height == 0 || channels == 0 || depth != 8 || interlace != 0)
+    throw bad("only non-interlaced 8-bit gray, gray+alpha, RGB or RGBA PNG files are read");
+  const std::size_t stride = std::size_t(width) * std::size_t(channels);
+  std::vector<unsigned char> raw((stride + 1) * height);
+  uLongf raw_size = uLongf(raw.size());
+  if(uncompress(raw.data(), &raw_size, reinterpret_cast<const Bytef*>(idat.data()), uLong(idat.size())) != Z_OK ||
+     raw_size != raw.size())
+    throw bad("corrupt PNG image data");
+  // undo the per-row filters (PNG specification, section 9)
+  std::vector<unsigned char> prev(stride, 0), row(stride);
+  Gray_image im;
+  im.width = width;
+  im.height = height;
+  im.pixels.resize(std::size_t(width) * height);
+  for(std::size_t j = 0; j < height; ++j) {
+    const unsigned char filter = raw[j * (stride + 1)];
+    const unsigned char* src = &raw[j * (stride + 1) + 1];
+    for(std::size_t i = 0; i < stride; ++i) {
+      const int a = i >= std::size_t(channels) ? row[i - channels] : 0, b = prev[i],
+                c = i >= std::size_t(channels) ? prev[i - channels] : 0;
+      int predictor = 0;
+      switch(filter) {
+        case 0: predictor = 0; break;
+        case 1: predictor = a; break;
+        case 2: predictor = b; break;
+        case 3: predictor = (a + b) / 2; break;
+        case 4: {
+          const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+          predictor = (pa <= pb && pa <= pc) ? a : (pb <= pc ? b : c);
+          break;
+        }
+        default: throw bad("unknown PNG row filter");
+      }
+      row[i] = static_cast<unsigned char>(src[i] + predictor);
+    }
+    for(std::size_t i = 0; i < width; ++i) {
+      const unsigned char* px = &row[i * std::size_t(channels)];
+      im.pixels[i + width * j] = channels >= 3 ? 0.299 * px[0] + 0.587 * px[1] + 0.114 * px[2] : double(px[0]);
+    }
+    prev.swap(row);
+  }
+  return im;
+}
+
+inline void put32(std::string& out, std::uint32_t v)
+{
+  for(int s = 24; s >= 0; s -= 8)
+    out.push_back(char((v >> s) & 0xff));
+}
+
+} // namespace detail
+
+/// Reads a PGM (P2, P5) or an 8-bit PNG file as gray levels (colour converted by luma).
+/// Throws std::runtime_error naming the file when it cannot be read.
+inline Gray_image read_gray_image(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if(!in)
+    throw std::runtime_error("cannot open '" + path + "'");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if(bytes.size() >= 8 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0)
+    return detail::read_png(path, bytes);
+  return detail::read_pgm(path, bytes);
+}
+
+/// Writes an RGB picture (`rgb[3 * (i + width * j)]`, row 0 at the top) as a PNG file.
+inline void write_png(const std::string& path, std::size_t width, std::size_t height,
+                      const std::vector<unsigned char>& rgb)
+{
+  std::string raw;
+  raw.reserve((3 * width + 1) * height);
+  for(std::size_t j = 0; j < height; ++j) {
+    raw.push_back('\0'); // no filter
+    raw.append(reinterpret_cast<const char*>(&rgb[3 * width * j]), 3 * width);
+  }
+  std::vector<unsigned char> z(compressBound(uLong(raw.size())));
+  uLongf z_size = uLongf(z.size());
+  if(compress2(z.data(), &z_size, reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size()), 6) != Z_OK)
+    throw std::runtime_error("cannot compress the picture");
+  std::string png("\x89PNG\r\n\x1a\n", 8);
+  auto chunk = [&](const char* type, const std::string& body) {
+    detail::put32(png, std::uint32_t(body.size()));
+    const std::string typed = std::string(type, 4) + body;
+    png += typed;
+    detail::put32(png, std::uint32_t(crc32(0, reinterpret_cast<const Bytef*>(typed.data()), uInt(typed.size()))));
+  };
+  std::string header;
+  detail::put32(header, std::uint32_t(width));
+  detail::put32(header, std::uint32_t(height));
+  header += std::string("\x08\x02\x00\x00\x00", 5); // 8-bit RGB, no interlace
+  chunk("IHDR", header);
+  chunk("IDAT", std::string(reinterpret_cast<const char*>(z.data()), z_size));
+  chunk("IEND", std::string());
+  std::ofstream out(path, std::ios::binary);
+  if(!(out << png))
+    throw std::runtime_error("cannot write '" + path + "'");
+}
+
+/// Draws the segment (x0, y0)-(x1, y1) (pixel units) in `colour` into an RGB picture.
+inline void draw_segment(std::vector<unsigned char>& rgb, std::size_t width, std::size_t height, double x0, double y0,
+                         double x1, double y1, const std::array<unsigned char, 3>& colour)
+{
+  const double len = std::hypot(x1 - x0, y1 - y0);
+  const int steps = int(std::ceil(2 * len)) + 1;
+  for(int s = 0; s <= steps; ++s) {
+    const double t = double(s) / double(steps);
+    const long i = std::lround(x0 + t * (x1 - x0)), j = std::lround(y0 + t * (y1 - y0));
+    if(i < 0 || j < 0 || i >= long(width) || j >= long(height))
+      continue;
+    for(int c = 0; c < 3; ++c)
+      rgb[3 * (std::size_t(i) + width * std::size_t(j)) + std::size_t(c)] = colour[std::size_t(c)];
+  }
+}
+
+} // namespace ds_example
+
+#endif
