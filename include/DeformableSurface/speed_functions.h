@@ -80,6 +80,13 @@ struct Has_speed_terms<Speed, FrontPoint,
                        std::void_t<decltype(std::declval<const Speed&>().terms(std::declval<const FrontPoint&>()))> >
   : std::true_type {};
 
+// Whether a speed says that its terms() read the front point's position only (not its normal,
+// curvature or time), so that a grid engine may keep them per sample.
+template <class Speed, class = void>
+struct Terms_depend_on_position_only : std::false_type {};
+template <class Speed>
+struct Terms_depend_on_position_only<Speed, std::enable_if_t<Speed::terms_depend_on_position_only> > : std::true_type {};
+
 template <class FrontPoint>
 Speed_terms<Front_vector<FrontPoint> > speed_terms(double propagation, double curvature_weight)
 {
@@ -99,6 +106,8 @@ Speed_terms<Front_vector<FrontPoint> > speed_terms(double propagation, double cu
 class Constant_speed
 {
 public:
+  /// `terms()` reads the position of the front point only.
+  static constexpr bool terms_depend_on_position_only = true;
   /// The speed `v`. \throws std::invalid_argument if `v` is not finite.
   explicit Constant_speed(double v) : v_(v)
   {
@@ -127,6 +136,8 @@ private:
 class Curvature_speed
 {
 public:
+  /// `terms()` reads the position of the front point only.
+  static constexpr bool terms_depend_on_position_only = true;
   /// The weight `c`. \throws std::invalid_argument if `c` is not finite.
   explicit Curvature_speed(double c = 1) : c_(c)
   {
@@ -180,6 +191,8 @@ template <class StoppingField>
 class Stopped_curvature_speed : public internal::Stopped_speed_base<StoppingField>
 {
 public:
+  /// `terms()` reads the position of the front point only.
+  static constexpr bool terms_depend_on_position_only = true;
   /// `F = (v + k) g`. \throws std::invalid_argument if `v` is not finite.
   Stopped_curvature_speed(double v, StoppingField g)
     : internal::Stopped_speed_base<StoppingField>(v, std::move(g), "Stopped_curvature_speed")
@@ -212,6 +225,8 @@ template <class StoppingField>
 class Weighted_minimal_surface_speed : public internal::Stopped_speed_base<StoppingField>
 {
 public:
+  /// `terms()` reads the position of the front point only.
+  static constexpr bool terms_depend_on_position_only = true;
   /// `F = g (v + H) - grad g . n`. \throws std::invalid_argument if `v` is not finite.
   Weighted_minimal_surface_speed(double v, StoppingField g)
     : internal::Stopped_speed_base<StoppingField>(v, std::move(g), "Weighted_minimal_surface_speed")
@@ -245,6 +260,8 @@ template <class ScalarField>
 class Region_speed
 {
 public:
+  /// `terms()` reads the position of the front point only.
+  static constexpr bool terms_depend_on_position_only = true;
   /// The speed of magnitude `v` for the intensity range `[low, high]` of `field`.
   /// \throws std::invalid_argument if `low > high` or a parameter is not finite.
   Region_speed(ScalarField field, double low, double high, double v = 1)
@@ -281,6 +298,9 @@ template <class Speed1, class Speed2>
 class Sum_speed
 {
 public:
+  /// `terms()` reads the position of the front point only when those of `F1` and `F2` do.
+  static constexpr bool terms_depend_on_position_only =
+    internal::Terms_depend_on_position_only<Speed1>::value && internal::Terms_depend_on_position_only<Speed2>::value;
   /// `a F1 + b F2`.
   Sum_speed(Speed1 f1, Speed2 f2, double a = 1, double b = 1) : f1_(std::move(f1)), f2_(std::move(f2)), a_(a), b_(b) {}
   /// `a F1(q) + b F2(q)`.

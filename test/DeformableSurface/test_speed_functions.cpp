@@ -70,3 +70,25 @@ TEST_CASE("bad speed parameters are rejected", "[speed_functions]")
   CHECK_THROWS_WITH((DS::Region_speed<decltype(g)>(g, 3, 1)), Catch::Contains("low"));
   CHECK_THROWS_AS((DS::Weighted_minimal_surface_speed<decltype(g)>(nan, g)), std::invalid_argument);
 }
+
+TEST_CASE("the terms of a speed add up to the speed", "[speed_functions]")
+{
+  // F = propagation + curvature_weight * curvature + advection . normal, at two different front points
+  const auto g = DS::make_implicit_field<K>([](const P& p) { return 1 + p.x() * p.x(); },
+                                           [](const P& p) { return V(2 * p.x(), 0, 0); });
+  auto check = [](const auto& speed, const FP& q) {
+    const auto t = speed.terms(q);
+    CHECK(speed(q) == Approx(t.propagation + t.curvature_weight * q.curvature + CGAL::to_double(t.advection * q.normal)));
+  };
+  for(const FP& q : {front(P(0.5, 1, 0), V(0.6, 0.8, 0), -0.25), front(P(-2, 0, 3), V(0, 0, 1), 0.7)}) {
+    check(DS::Constant_speed(-2), q);
+    check(DS::Curvature_speed(3), q);
+    check(DS::Stopped_curvature_speed<decltype(g)>(1.5, g), q);
+    check(DS::Weighted_minimal_surface_speed<decltype(g)>(0.5, g), q);
+    check(DS::Region_speed<decltype(g)>(g, 1, 2, 0.7), q);
+    check(DS::make_sum_speed(DS::Weighted_minimal_surface_speed<decltype(g)>(0.5, g), DS::Curvature_speed(1), 2, -1), q);
+  }
+  // which speeds let a level set keep their terms per sample
+  CHECK(DS::Weighted_minimal_surface_speed<decltype(g)>::terms_depend_on_position_only);
+  CHECK(decltype(DS::make_sum_speed(DS::Constant_speed(1), DS::Curvature_speed(1)))::terms_depend_on_position_only);
+}

@@ -273,7 +273,11 @@ public:
     const std::size_t n = band_.size();
     rate_.resize(n);
     bound_.resize(n);
+    if constexpr(Terms_depend_on_position_only<Speed>::value)
+      if(!terms_cached_)
+        terms_cache_.resize(n);
     parallel_for<ConcurrencyTag>(n, [&](std::size_t i) { evaluate(i); }, 256);
+    terms_cached_ = true;
     double max_bound = 0;
     for(std::size_t i = 0; i < n; ++i)
       max_bound = (std::max)(max_bound, bound_[i]);
@@ -282,7 +286,7 @@ public:
     for(std::size_t i = 0; i < n; ++i) {
       double& p = phi_[band_[i]];
       const double d = -dt * rate_[i];
-      if(std::abs(p) <= 2 * hmin_) // the front's motion decides when the band is rebuilt
+      if(std::abs(p) <= 0.5 * hmin_) // the motion of the front (not of the band) decides when to rebuild
         max_change = (std::max)(max_change, std::abs(d));
       p = std::clamp(p + d, -far_, far_);
     }
@@ -460,11 +464,21 @@ private:
     Coords advection;
     advection.fill(0);
     if constexpr(Has_speed_terms<Speed, Front>::value) {
-      const auto t = speed_.terms(q);
-      propagation = t.propagation;
-      b = t.curvature_weight;
-      for(int a = 0; a < D; ++a)
-        advection[a] = CGAL::to_double(t.advection[a]);
+      // terms that read the position only are kept per band sample until the band is rebuilt
+      constexpr bool cached = Terms_depend_on_position_only<Speed>::value;
+      if(!cached || !terms_cached_) {
+        const auto t = speed_.terms(q);
+        propagation = t.propagation;
+        b = t.curvature_weight;
+        for(int a = 0; a < D; ++a)
+          advection[a] = CGAL::to_double(t.advection[a]);
+        if constexpr(cached)
+          terms_cache_[i] = {propagation, b, advection};
+      } else {
+        propagation = terms_cache_[i].propagation;
+        b = terms_cache_[i].curvature_weight;
+        advection = terms_cache_[i].advection;
+      }
     } else {
       // a speed without terms(): linearized in the curvature, F = F0 + b H, F0 upwinded
       const double f = double(speed_(q));
@@ -577,9 +591,8 @@ private:
   // The upwind solution of |grad T| = 1 at m from its accepted neighbours, second order along an
   // axis where the next sample is accepted and closer (Sethian's second-order fast marching: the
   // difference (3 T - 4 T1 + T2) / 2h is the first-order one from (4 T1 - T2) / 3 at 2h / 3).
-  double eikonal(std::size_t m) const
+  double eikonal(std::size_t m, const Index& idx) const
   {
-    const Index idx = unravel(m);
     std::array<std::pair<double, double>, D> t;
     int k = 0;
     for(int a = 0; a < D; ++a) {
@@ -628,9 +641,9 @@ private:
     return T;
   }
 
-  void relax(std::size_t m)
+  void relax(std::size_t m, const Index& idx)
   {
-    const double T = eikonal(m);
+    const double T = eikonal(m, idx);
     if(!(T <= width_ * hmin_) || !(T < std::abs(phi_[m])))
       return;
     phi_[m] = phi_[m] < 0 ? -T : T;
@@ -639,15 +652,19 @@ private:
     std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
   }
 
-  template <class F>
-  void for_each_neighbor(std::size_t l, const F& f) const
+  // relax() every neighbour of sample m (at idx) that is not in the band yet
+  void relax_neighbors(std::size_t m, const Index& idx)
   {
-    const Index idx = unravel(l);
     for(int a = 0; a < D; ++a) {
-      if(idx[a] > 0)
-        f(l - stride_[a]);
-      if(idx[a] + 1 < dims_[a])
-        f(l + stride_[a]);
+      Index k = idx;
+      if(idx[a] > 0 && status_[m - stride_[a]] != 1) {
+        k[a] = idx[a] - 1;
+        relax(m - stride_[a], k);
+      }
+      if(idx[a] + 1 < dims_[a] && status_[m + stride_[a]] != 1) {
+        k[a] = idx[a] + 1;
+        relax(m + stride_[a], k);
+      }
     }
   }
 
@@ -706,14 +723,12 @@ private:
         front.push_back(l);
       }
     band_ = std::move(front);
+    terms_cached_ = false;
     measure_front_change();
     heap_.clear();
     const std::size_t seeds = band_.size();
     for(std::size_t i = 0; i < seeds; ++i)
-      for_each_neighbor(band_[i], [&](std::size_t m) {
-        if(status_[m] != 1)
-          relax(m);
-      });
+      relax_neighbors(band_[i], unravel(band_[i]));
     while(!heap_.empty()) {
       std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
       const auto [T, m] = heap_.back();
@@ -722,10 +737,7 @@ private:
         continue;
       status_[m] = 1;
       band_.push_back(m);
-      for_each_neighbor(m, [&](std::size_t k) {
-        if(status_[k] != 1)
-          relax(k);
-      });
+      relax_neighbors(m, unravel(m));
     }
     ++reinitializations_;
   }
@@ -744,6 +756,13 @@ private:
   std::vector<unsigned char> status_; // 0 far, 1 in the band (accepted), 2 tentative
   std::vector<std::size_t> band_;
   std::vector<double> rate_, bound_, crossing_;
+  struct Cached_terms
+  {
+    double propagation, curvature_weight;
+    Coords advection;
+  };
+  std::vector<Cached_terms> terms_cache_; // per band sample, when the speed's terms read the position only
+  bool terms_cached_ = false;
   std::vector<std::pair<std::size_t, double> > front_, previous_front_; // the samples next to the front, sorted
   std::vector<std::pair<double, std::size_t> > heap_;
 

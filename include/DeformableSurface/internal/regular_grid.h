@@ -52,6 +52,8 @@ public:
     stride_[0] = 1;
     for(int a = 1; a < D; ++a)
       stride_[a] = stride_[a - 1] * dims_[a - 1];
+    for(int a = 0; a < D; ++a)
+      inv_spacing_[a] = 1 / spacing_[a];
   }
 
   const Index& dims() const { return dims_; }
@@ -110,25 +112,17 @@ public:
   Coords sample_gradient(const Index& i) const
   {
     Coords g;
-    const double center = at(i);
+    const std::size_t l = linear(i);
     for(int a = 0; a < D; ++a) {
-      if(dims_[a] < 2) {
+      const std::size_t n = dims_[a], s = stride_[a];
+      if(n < 2)
         g[a] = 0;
-        continue;
-      }
-      Index lo = i, hi = i;
-      double h = 0;
-      if(i[a] > 0) {
-        lo[a] = i[a] - 1;
-        h += spacing_[a];
-      }
-      if(i[a] + 1 < dims_[a]) {
-        hi[a] = i[a] + 1;
-        h += spacing_[a];
-      }
-      const double vlo = lo[a] == i[a] ? center : at(lo);
-      const double vhi = hi[a] == i[a] ? center : at(hi);
-      g[a] = (vhi - vlo) / h;
+      else if(i[a] > 0 && i[a] + 1 < n)
+        g[a] = (values_[l + s] - values_[l - s]) * (0.5 * inv_spacing_[a]);
+      else if(i[a] == 0)
+        g[a] = (values_[l + s] - values_[l]) * inv_spacing_[a];
+      else
+        g[a] = (values_[l] - values_[l - s]) * inv_spacing_[a];
     }
     return g;
   }
@@ -254,7 +248,7 @@ private:
   void locate(const Coords& p, Index& base, Coords& frac, std::array<bool, D>* outside) const
   {
     for(int a = 0; a < D; ++a) {
-      double t = (p[a] - origin_[a]) / spacing_[a];
+      double t = (p[a] - origin_[a]) * inv_spacing_[a];
       // a point at a sample (up to rounding) reads that sample alone
       const double nearest = std::round(t);
       if(std::abs(t - nearest) < 1e-9)
@@ -280,6 +274,7 @@ private:
 
   Index dims_{};
   Coords spacing_{};
+  Coords inv_spacing_{};
   Coords origin_{};
   Index stride_{};
   std::vector<double> values_;
