@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds and runs every benchmark: each prints one table side by side with its peers and writes it
 # as CSV under build/bench/. bench_reconstruction's table also holds Open3D's reconstructions of
-# the same clouds (scripts/bench_open3d.py; Debian's python3-open3d, installed here if missing).
+# the same clouds (scripts/bench_open3d.py; Debian's python3-open3d, installed here if missing);
+# bench_level_set's holds ITK's and scikit-image's segmentations (scripts/bench_level_set.sh).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 DS_CMAKE_ARGS="${DS_CMAKE_ARGS:-} -DDS_BUILD_BENCHMARKS=ON" bash "$root/scripts/setup.sh"
@@ -11,6 +12,7 @@ for b in "$root"/build/bin/bench_*; do
   [ -x "$b" ] || continue
   name=$(basename "$b")
   [ "$name" = bench_reconstruction ] && continue # below, with its Open3D peers
+  [ "$name" = bench_level_set ] && continue      # below, with its ITK and scikit-image peers
   echo "== $name" >&2
   "$b" --csv "$out/$name.csv"
 done
@@ -42,5 +44,10 @@ if [ -x "$recon" ]; then
   fi
   # (the fastest of three runs of each method: one run's time varies by tens of percent on a shared machine)
   "$recon" --repeat 3 --csv "$out/bench_reconstruction.csv" "${peers[@]}"
+fi
+
+if [ -x "$root/build/bin/bench_level_set" ]; then
+  echo "== bench_level_set" >&2
+  DS_SKIP_SETUP=1 bash "$root/scripts/bench_level_set.sh"
 fi
 echo "bench: tables in $out" >&2

@@ -2,3 +2,4 @@
 ds_add_program(bench_point_set_field)
 ds_add_program(bench_subdivision)
 ds_add_program(bench_reconstruction)
+ds_add_program(bench_level_set)

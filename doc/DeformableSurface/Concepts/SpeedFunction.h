@@ -12,7 +12,9 @@ A model may also split itself into the terms a grid scheme discretizes different
 `F = propagation + curvature_weight * curvature + advection * normal`, by a member `terms(q)`
 returning `CGAL::Deformable_surface::Speed_terms`; a level set then upwinds the propagation and the
 advection and takes the curvature with central differences. Without it, a level set linearizes `F`
-in the curvature.
+in the curvature. A model whose `terms(q)` reads `q.position` only (not the normal, the curvature
+or the time) may say so with `static constexpr bool terms_depend_on_position_only = true;`: a level
+set then evaluates them once per band sample until it rebuilds its band.
 
 Any callable with this signature is a model, a lambda too:
 \code
