@@ -739,6 +739,8 @@ private:
       band_.push_back(m);
       relax_neighbors(m, unravel(m));
     }
+    // in memory order, so that a step streams through phi and the image instead of jumping
+    std::sort(band_.begin(), band_.end());
     ++reinitializations_;
   }
 
