@@ -46,3 +46,9 @@ add_test(NAME test_install
 add_test(NAME test_render_py
   COMMAND sh -c "/usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/render.py' '${DS_DATA_DIR}/meshes/cube-ouvert.off' render_mesh.png --wireframe && test -s render_mesh.png && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/render.py' '${DS_DATA_DIR}/points_3/kitten.xyz' render_points.png && test -s render_points.png && ! /usr/bin/python3 '${PROJECT_SOURCE_DIR}/scripts/render.py' /nonexistent.off bad.png 2>/dev/null"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The level-set examples on their default data: a short run each, the summary read back; a bad
+# option fails with one line.
+add_test(NAME test_level_set_examples
+  COMMAND sh -c "'${CMAKE_BINARY_DIR}/bin/level_set_segmentation_2' '${DS_DATA_DIR}/images/coins.png' ls2.txt --iterations 60 --picture ls2.png > ls2.out && grep -q '^components=' ls2.out && grep -q '^iterations=60$' ls2.out && test -s ls2.txt && test -s ls2.png && '${CMAKE_BINARY_DIR}/bin/level_set_segmentation_2' '${DS_DATA_DIR}/images/coins.png' ls2s.txt --seed 60,50,4 --iterations 40 > ls2s.out && grep -q '^components=1$' ls2s.out && '${CMAKE_BINARY_DIR}/bin/level_set_segmentation_3' '${DS_DATA_DIR}/images/liver.inr.gz' ls3.off --iterations 8 --picture ls3.png > ls3.out && grep -q '^components=1$' ls3.out && grep -q '^genus=0$' ls3.out && test -s ls3.off && test -s ls3.png && ! '${CMAKE_BINARY_DIR}/bin/level_set_segmentation_3' --bogus 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/level_set_segmentation_2' /nonexistent.png 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/level_set_segmentation_3' --seed 1,2 2>/dev/null"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
