@@ -616,6 +616,47 @@ private:
   std::unique_ptr<Tree> tree_;
 };
 
+/*!
+  \ingroup PkgDeformableSurfaceFields
+  \cgalModels `ScalarField_3`
+
+  The unsigned distance to the points of a `Point_set_field_3`, `d(p) = min_i |p - p_i|`, with the
+  gradient `(p - p_nearest) / d(p)` (the null vector at a data point): the data term of Zhao, Osher
+  and Fedkiw's implicit reconstruction from unorganized points. As the stopping field of
+  `Weighted_minimal_surface_speed` with `v = 0`, it moves a front by `F = d H - grad d . n`, the
+  gradient flow of the surface energy `int d ds`, so a level set around the points shrinks onto them.
+
+  It keeps a reference to the point-set field, which must outlive it.
+*/
+template <class GeomTraits, class ConcurrencyTag = CGAL::Parallel_if_available_tag>
+class Point_set_distance_field_3
+{
+public:
+  using FT = typename GeomTraits::FT;             ///< the number type
+  using Point_3 = typename GeomTraits::Point_3;   ///< the point type
+  using Vector_3 = typename GeomTraits::Vector_3; ///< the vector type
+  using Field = Point_set_field_3<GeomTraits, ConcurrencyTag>; ///< the point-set field
+
+  /// The distance to the points of `field`.
+  explicit Point_set_distance_field_3(const Field& field) : field_(&field) {}
+
+  /// The distance from `p` to the nearest data point.
+  FT value(const Point_3& p) const
+  {
+    return FT(std::sqrt(CGAL::to_double(CGAL::squared_distance(p, field_->point(field_->nearest_point(p))))));
+  }
+  /// The unit vector from the nearest data point to `p` (the null vector at a data point).
+  Vector_3 gradient(const Point_3& p) const
+  {
+    const Vector_3 v = p - field_->point(field_->nearest_point(p));
+    const double d = std::sqrt(CGAL::to_double(v.squared_length()));
+    return d > 0 ? v / FT(d) : Vector_3(CGAL::NULL_VECTOR);
+  }
+
+private:
+  const Field* field_;
+};
+
 } // namespace Deformable_surface
 } // namespace CGAL
 

@@ -2,6 +2,7 @@
 // extraction, segmentation of an image with a known surface, and bad input.
 #include <DeformableSurface/level_set.h>
 #include <DeformableSurface/mesh_topology.h>
+#include <DeformableSurface/point_set_field_3.h>
 #include <DeformableSurface/speed_functions.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -359,4 +360,29 @@ TEST_CASE("bad input gets a clear error", "[level_set]")
   // an uninitialized level set has nothing to move
   CHECK(!ls.step());
   CHECK(ls.status().vanished);
+}
+
+TEST_CASE("Zhao-Osher-Fedkiw: a level set around a point cloud shrinks onto it", "[level_set]")
+{
+  // 4000 points on a sphere of radius 8; the weighted minimal surface speed with g = the distance to
+  // the points and v = 0 (F = d H - grad d . n) from a ball of radius 13 around them
+  const auto points = ds_test::fibonacci_sphere<K>(4000, 8.0, P3(0.3, -0.2, 0.1));
+  const DS::Point_set_field_3<K> field(points);
+  using Distance = DS::Point_set_distance_field_3<K>;
+  using Speed = DS::Weighted_minimal_surface_speed<Distance>;
+  DS::Level_set_3<K, Speed> ls({40, 40, 40}, {0.75, 0.75, 0.75}, P3(-14.6, -14.6, -14.6), Speed(0, Distance(field)),
+                               DSP::convergence_tolerance(0.01));
+  ls.initialize_from_spheres(std::vector<K::Sphere_3>{K::Sphere_3(P3(0, 0, 0), 13 * 13)});
+  const auto s = ls.run();
+  INFO("front change " << s.front_change << " after " << s.iterations << " steps");
+  CHECK(s.converged);
+  Mesh m;
+  ls.extract_surface(m);
+  const auto t = DS::mesh_topology(m);
+  CHECK(t.components == 1);
+  CHECK(t.genus == 0);
+  double worst = 0;
+  const double mean = mean_distance_to_sphere(m, P3(0.3, -0.2, 0.1), 8.0, &worst);
+  CHECK(mean < 0.25 * 0.75);
+  CHECK(worst < 0.75);
 }
