@@ -6,7 +6,8 @@
 //
 // Seeds are balls in world units (millimetres for a medical image); they grow until the front is
 // stationary on the edges of the image (or for N steps), merging where they meet. The surface is
-// extracted by marching cubes as a closed manifold mesh. Default: CGAL's liver.inr.gz, one seed.
+// extracted by marching cubes as a closed manifold mesh. Default: CGAL's liver.inr.gz, four seeds
+// inside the liver.
 #include "example_images.h"
 #include "example_support.h"
 
@@ -81,7 +82,7 @@ int main(int argc, char** argv)
 {
   ds_example::Command_line cl(
     "level_set_segmentation_3", "[in.inr|.inr.gz] [out.off] [options]",
-    {{"seed", "x,y,z,r", "a seed ball in world units (repeatable; default one inside the liver)", ""},
+    {{"seed", "x,y,z,r", "a seed ball in world units (repeatable; default four inside the liver)", ""},
      {"iterations", "N", "steps (0: until the front is stationary)", "0"},
      {"sigma", "S", "the Gaussian smoothing of the image before its gradient, world units", "1"},
      {"velocity", "V", "the balloon velocity v of F = g (v + H) - grad g . n", "10"},
@@ -100,7 +101,10 @@ int main(int argc, char** argv)
     if(seeds.empty()) {
       if(input != default_input)
         throw std::invalid_argument("give a --seed inside the object to segment");
-      seeds.push_back(K::Sphere_3(Point(75.3, 100, 121.3), 10 * 10)); // inside the liver
+      // four balls of 8 mm inside the liver, far apart (the front has less far to go)
+      for(const Point& c : {Point(75.3, 100, 121.3), Point(225.3, 52.5, 129.3), Point(141.3, 37.6, 92),
+                            Point(82.1, 185.8, 134.7)})
+        seeds.push_back(K::Sphere_3(c, 8 * 8));
     }
     const unsigned iterations = cl.get_as<unsigned>("iterations");
     const double sigma = cl.get_as<double>("sigma"), velocity = cl.get_as<double>("velocity"),

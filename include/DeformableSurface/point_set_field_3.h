@@ -643,7 +643,7 @@ public:
   /// The distance from `p` to the nearest data point.
   FT value(const Point_3& p) const
   {
-    return FT(std::sqrt(CGAL::to_double(CGAL::squared_distance(p, field_->point(field_->nearest_point(p))))));
+    return FT(std::sqrt(CGAL::to_double((p - field_->point(field_->nearest_point(p))).squared_length())));
   }
   /// The unit vector from the nearest data point to `p` (the null vector at a data point).
   Vector_3 gradient(const Point_3& p) const
