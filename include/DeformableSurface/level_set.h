@@ -104,9 +104,12 @@ void initialize_from_mask(Engine& engine, const MaskRange& mask, const char* whe
     without `terms()` is linearized in the curvature.
   - **Time step**: the CFL bound `cfl_number / max(|F0| / h + 4 |b| / h^2)` over the band, or a
     fixed `time_step`.
-  - **Convergence**: a run stops when the RMS change of `phi` at the front (the samples within a
-    cell of it) stays under `convergence_tolerance` cells per step for 10 consecutive steps, when
-    the front vanishes, after `number_of_iterations` steps, or when the visitor says so.
+  - **Convergence**: a run stops when the front is stationary, when it vanishes, after
+    `number_of_iterations` steps, or when the visitor says so. Stationary: the distances to the front
+    of the samples next to it, compared from one rebuild of the band to the next, change by less than
+    `convergence_tolerance` cells per step (RMS) for 10 steps. (Between rebuilds the samples beside a
+    stationary front drift, each at the speed of its own position, so a per-step change of `phi`
+    would not settle.)
 
   The grid's samples are at `origin + (i sx, j sy)`; the samples outside the grid are taken as
   outside the front when it is extracted, so every contour is closed.
@@ -172,7 +175,7 @@ public:
         \cgalParamDefault{0}
       \cgalParamNEnd
       \cgalParamNBegin{convergence_tolerance}
-        \cgalParamDescription{the RMS change of `phi` at the front, in cells per step, under which the front is stationary}
+        \cgalParamDescription{the RMS change of the front's distances, in cells per step, under which the front is stationary}
         \cgalParamType{`double`}
         \cgalParamDefault{0.001}
       \cgalParamNEnd

@@ -47,7 +47,7 @@ struct Level_set_status
   std::size_t band_size = 0;         ///< samples in the narrow band at the end
   double time = 0;                   ///< the evolution time reached (sum of the time steps)
   double last_time_step = 0;         ///< the time step of the last step
-  double front_change = 0;           ///< RMS change of `phi` at the front in the last step, in cells
+  double front_change = 0;           ///< how fast the front moves: the RMS change per step, in cells, of the distances of the samples next to it between the last two rebuilds
   double seconds = 0;                ///< wall-clock seconds of `run()`
   bool converged = false;            ///< the front became stationary (see `convergence_tolerance`)
   bool vanished = false;             ///< the front disappeared (everything inside or outside)
