@@ -9,7 +9,6 @@
 
 #include <DeformableSurface/image_field_2.h>
 #include <DeformableSurface/image_field_3.h>
-#include <DeformableSurface/internal/level_set_engine.h>
 #include <DeformableSurface/internal/marching.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -28,6 +27,43 @@
 #include <tuple>
 #include <utility>
 #include <vector>
+
+namespace CGAL {
+namespace Deformable_surface {
+
+/*!
+  \ingroup PkgDeformableSurfaceModels
+  The spatial scheme of the propagation and advection terms of a level set (the curvature term always
+  uses central differences).
+*/
+enum class Level_set_scheme
+{
+  FIRST_ORDER_UPWIND, ///< Osher-Sethian's first-order upwind differences (narrow band of 3 cells)
+  WENO5               ///< fifth-order Hamilton-Jacobi WENO of Jiang and Peng (narrow band of 5 cells)
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceModels
+  What a level-set run did.
+*/
+struct Level_set_status
+{
+  std::size_t iterations = 0;        ///< steps done
+  std::size_t reinitializations = 0; ///< rebuilds of the narrow band as a signed distance
+  std::size_t band_size = 0;         ///< samples in the narrow band at the end
+  double time = 0;                   ///< the evolution time reached (sum of the time steps)
+  double last_time_step = 0;         ///< the time step of the last step
+  double front_change = 0;           ///< how fast the front moves: the RMS change per step, in cells, of the distances of the samples next to it between the last two rebuilds
+  double seconds = 0;                ///< wall-clock seconds of `run()`
+  bool converged = false;            ///< the front became stationary (see `convergence_tolerance`)
+  bool vanished = false;             ///< the front disappeared (everything inside or outside)
+  bool cancelled = false;            ///< a visitor stopped the run
+};
+
+} // namespace Deformable_surface
+} // namespace CGAL
+
+#include <DeformableSurface/internal/level_set_engine.h>
 
 namespace CGAL {
 namespace Deformable_surface {

@@ -1,8 +1,13 @@
 // Copyright (c) 2026 DeformableSurface contributors.
 // Private helper: the dimension-independent narrow-band level-set engine behind Level_set_2 and
 // Level_set_3 (storage, reinitialization by fast marching, upwind / WENO steps, convergence).
+// Included by level_set.h after Level_set_scheme and Level_set_status, which it uses.
 #ifndef CGAL_DEFORMABLE_SURFACE_INTERNAL_LEVEL_SET_ENGINE_H
 #define CGAL_DEFORMABLE_SURFACE_INTERNAL_LEVEL_SET_ENGINE_H
+
+#ifndef CGAL_DEFORMABLE_SURFACE_LEVEL_SET_H
+#error "include <DeformableSurface/level_set.h>"
+#endif
 
 #include <DeformableSurface/internal/checks.h>
 #include <DeformableSurface/internal/parallel.h>
@@ -24,35 +29,6 @@
 
 namespace CGAL {
 namespace Deformable_surface {
-
-/*!
-  \ingroup PkgDeformableSurfaceModels
-  The spatial scheme of the propagation and advection terms of a level set (the curvature term always
-  uses central differences).
-*/
-enum class Level_set_scheme
-{
-  FIRST_ORDER_UPWIND, ///< Osher-Sethian's first-order upwind differences (narrow band of 3 cells)
-  WENO5               ///< fifth-order Hamilton-Jacobi WENO of Jiang and Peng (narrow band of 5 cells)
-};
-
-/*!
-  \ingroup PkgDeformableSurfaceModels
-  What a level-set run did.
-*/
-struct Level_set_status
-{
-  std::size_t iterations = 0;        ///< steps done
-  std::size_t reinitializations = 0; ///< rebuilds of the narrow band as a signed distance
-  std::size_t band_size = 0;         ///< samples in the narrow band at the end
-  double time = 0;                   ///< the evolution time reached (sum of the time steps)
-  double last_time_step = 0;         ///< the time step of the last step
-  double front_change = 0;           ///< how fast the front moves: the RMS change per step, in cells, of the distances of the samples next to it between the last two rebuilds
-  double seconds = 0;                ///< wall-clock seconds of `run()`
-  bool converged = false;            ///< the front became stationary (see `convergence_tolerance`)
-  bool vanished = false;             ///< the front disappeared (everything inside or outside)
-  bool cancelled = false;            ///< a visitor stopped the run
-};
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
