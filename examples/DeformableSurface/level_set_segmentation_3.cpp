@@ -85,7 +85,7 @@ int main(int argc, char** argv)
     {{"seed", "x,y,z,r", "a seed ball in world units (repeatable; default four inside the liver)", ""},
      {"iterations", "N", "steps (0: until the front is stationary)", "0"},
      {"sigma", "S", "the Gaussian smoothing of the image before its gradient, world units", "1"},
-     {"velocity", "V", "the balloon velocity v of F = g (v + H) - grad g . n", "10"},
+     {"velocity", "V", "the balloon velocity v of F = g (v + H) - grad g . n", "1"},
      {"lambda", "L", "the edge-stopping contrast of g = 1 / (1 + |grad I|^2 / L^2)", "10"},
      {"threads", "N", "threads (1: sequential; 0: all cores)", "0"},
      {"picture", "FILE", "write the image slice through the first seed with the front (PNG)", ""}});
