@@ -317,17 +317,6 @@ std::string joined(const double* v, int n)
   return os.str();
 }
 
-std::vector<std::string> split(const std::string& s, char sep)
-{
-  std::vector<std::string> parts;
-  std::istringstream is(s);
-  std::string part;
-  while(std::getline(is, part, sep))
-    if(!part.empty())
-      parts.push_back(part);
-  return parts;
-}
-
 std::string cell(double v, int digits) { return std::isfinite(v) ? ds_bench::fixed(v, digits) : std::string("-"); }
 
 } // namespace
@@ -358,7 +347,7 @@ int main(int argc, char** argv)
 
     std::vector<Case> cases;
     const std::vector<Case> known = all_cases();
-    for(const std::string& name : split(cl.get("cases"), ',')) {
+    for(const std::string& name : ds_bench::split(cl.get("cases"), ',')) {
       const auto it = std::find_if(known.begin(), known.end(), [&](const Case& c) { return c.name == name; });
       if(it == known.end())
         throw std::invalid_argument("unknown case '" + name + "' (known: " + all_names + ")");

@@ -594,17 +594,6 @@ void add_row(ds_bench::Table& table, const Cloud& cloud, const Field& field, con
             r.repair ? std::to_string(r.repair->duplicated_vertices) : std::string("-"), r.notes.empty() ? "-" : r.notes);
 }
 
-std::vector<std::string> split(const std::string& s, char sep)
-{
-  std::vector<std::string> parts;
-  std::istringstream is(s);
-  std::string part;
-  while(std::getline(is, part, sep))
-    if(!part.empty())
-      parts.push_back(part);
-  return parts;
-}
-
 void write_xyz(const std::string& path, const std::vector<Point>& points)
 {
   std::ofstream out(path);
@@ -650,8 +639,8 @@ int main(int argc, char** argv)
       throw std::invalid_argument("--time-limit must be positive");
 
     std::vector<Cloud> clouds;
-    for(const std::string& name : split(cl.get("clouds"), ',')) {
-      const std::vector<std::string> known = split(all_clouds, ',');
+    for(const std::string& name : ds_bench::split(cl.get("clouds"), ',')) {
+      const std::vector<std::string> known = ds_bench::split(all_clouds, ',');
       if(std::find(known.begin(), known.end(), name) == known.end())
         throw std::invalid_argument("unknown cloud '" + name + "' (known: " + all_clouds + ")");
       std::cerr << "cloud " << name << "\n";
@@ -679,7 +668,7 @@ int main(int argc, char** argv)
       return EXIT_SUCCESS;
     }
     const auto peers = cl.get("peer-meshes").empty() ? std::map<std::string, std::vector<fs::path> >()
-                                                     : find_peer_meshes(cl.get("peer-meshes"), split(all_clouds, ','));
+                                                     : find_peer_meshes(cl.get("peer-meshes"), ds_bench::split(all_clouds, ','));
     if(!cl.get("write-meshes").empty())
       fs::create_directories(cl.get("write-meshes"));
 

@@ -281,6 +281,18 @@ double fraction_of_small_angles(const TriangleMesh& tm, double degrees)
   return n > 0 ? double(small) / double(n) : std::numeric_limits<double>::quiet_NaN();
 }
 
+/// The non-empty pieces of `s` between the separators `sep` (a comma-separated option).
+inline std::vector<std::string> split(const std::string& s, char sep)
+{
+  std::vector<std::string> parts;
+  std::istringstream is(s);
+  std::string part;
+  while(std::getline(is, part, sep))
+    if(!part.empty())
+      parts.push_back(part);
+  return parts;
+}
+
 } // namespace ds_bench
 
 #endif

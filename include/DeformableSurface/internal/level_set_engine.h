@@ -294,13 +294,7 @@ public:
     const std::size_t first = iterations_;
     while(iterations_ - first < max_iterations_) {
       const bool go_on = step();
-      Step_report report;
-      report.iteration = iterations_;
-      report.maximum_iterations = first + max_iterations_;
-      report.active = band_.size();
-      report.energy = front_change_;
-      report.time = time_;
-      report.phase = "evolving";
+      const Step_report report = step_report(first, "evolving");
       if(!visit_step(visitor, report)) {
         status.cancelled = true;
         break;
@@ -308,17 +302,23 @@ public:
       if(!go_on)
         break;
     }
-    Step_report last;
-    last.iteration = iterations_;
-    last.maximum_iterations = first + max_iterations_;
-    last.active = band_.size();
-    last.energy = front_change_;
-    last.time = time_;
-    last.phase = converged_ ? "converged" : (vanished_ ? "vanished" : "stopped");
-    visit_finish(visitor, last);
+    visit_finish(visitor, step_report(first, converged_ ? "converged" : (vanished_ ? "vanished" : "stopped")));
     fill(status);
     status.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return status;
+  }
+
+  // What the visitor is told, in a run that started at step `first`.
+  Step_report step_report(std::size_t first, const char* phase) const
+  {
+    Step_report r;
+    r.iteration = iterations_;
+    r.maximum_iterations = first + max_iterations_;
+    r.active = band_.size();
+    r.energy = front_change_;
+    r.time = time_;
+    r.phase = phase;
+    return r;
   }
 
   void fill(Level_set_status& s) const
@@ -691,14 +691,14 @@ private:
       if(crossing_[i] >= 0)
         phi_[l] = inside ? -crossing_[i] : crossing_[i];
     }
-    std::vector<std::size_t> front;
+    next_band_.clear();
     for(std::size_t i = 0; i < n; ++i)
       if(crossing_[i] >= 0) {
         const std::size_t l = full ? i : band_[i];
         status_[l] = 1;
-        front.push_back(l);
+        next_band_.push_back(l);
       }
-    band_ = std::move(front);
+    band_.swap(next_band_); // (both keep their capacity: no allocation per rebuild)
     terms_cached_ = false;
     measure_front_change();
     heap_.clear();
@@ -732,7 +732,7 @@ private:
 
   std::vector<double> phi_;
   std::vector<unsigned char> status_; // 0 far, 1 in the band (accepted), 2 tentative
-  std::vector<std::size_t> band_;
+  std::vector<std::size_t> band_, next_band_;
   std::vector<double> rate_, bound_, crossing_;
   struct Cached_terms
   {
