@@ -1,7 +1,7 @@
 // Segmentation of a 3D image by a level set moved by the geodesic active contour (the weighted
 // minimal surface flow F = g (v + H) - grad g . n, g = 1 / (1 + |grad(G_sigma * I)|^2 / lambda^2)).
 //
-//   level_set_segmentation_3 [in.inr|.inr.gz] [out.off] [--seed x,y,z,r]... [--iterations N]
+//   level_set_segmentation_3 [in.inr|.inr.gz] [out.off] [--seed x,y,z,r]... [--iterations N] [--tolerance T]
 //                            [--sigma S] [--velocity V] [--lambda L] [--threads N] [--picture FILE]
 //
 // Seeds are balls in world units (millimetres for a medical image); they grow until the front is
@@ -84,6 +84,7 @@ int main(int argc, char** argv)
     "level_set_segmentation_3", "[in.inr|.inr.gz] [out.off] [options]",
     {{"seed", "x,y,z,r", "a seed ball in world units (repeatable; default four inside the liver)", ""},
      {"iterations", "N", "steps (0: until the front is stationary)", "0"},
+     {"tolerance", "T", "the front is stationary when it moves less than T voxels per step (RMS)", "0.005"},
      {"sigma", "S", "the Gaussian smoothing of the image before its gradient, world units", "1"},
      {"velocity", "V", "the balloon velocity v of F = g (v + H) - grad g . n", "1"},
      {"lambda", "L", "the edge-stopping contrast of g = 1 / (1 + |grad I|^2 / L^2)", "10"},
@@ -107,6 +108,7 @@ int main(int argc, char** argv)
         seeds.push_back(K::Sphere_3(c, 8 * 8));
     }
     const unsigned iterations = cl.get_as<unsigned>("iterations");
+    const double tolerance = cl.get_as<double>("tolerance");
     const double sigma = cl.get_as<double>("sigma"), velocity = cl.get_as<double>("velocity"),
                  lambda = cl.get_as<double>("lambda");
     const int threads = cl.get_as<int>("threads");
@@ -119,7 +121,7 @@ int main(int argc, char** argv)
     ds_example::Timer timer;
     Speed speed(velocity, image.edge_stopping(sigma, lambda));
     DS::Progress_bar_visitor progress(std::cerr, "level set");
-    const auto np = CGAL::parameters::number_of_iterations(iterations).visitor(std::ref(progress));
+    const auto np = DS::parameters::convergence_tolerance(tolerance).number_of_iterations(iterations).visitor(std::ref(progress));
     Mesh mesh;
     DS::Level_set_status status;
     double seconds = 0;
