@@ -10,12 +10,8 @@
 #include <DeformableSurface/image_field_2.h>
 #include <DeformableSurface/image_field_3.h>
 #include <DeformableSurface/internal/marching.h>
+#include <DeformableSurface/internal/mesh_signed_distance.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/tags.h>
 
@@ -442,93 +438,8 @@ public:
   void initialize_from_mesh(const TriangleMesh& tm)
   {
     constexpr const char* what = "initialize_from_mesh";
-    if(faces(tm).empty())
-      internal::throw_invalid_argument("Level_set_3", std::string(what) + ": the mesh is empty");
-    if(!CGAL::is_triangle_mesh(tm) || !CGAL::is_closed(tm))
-      internal::throw_invalid_argument("Level_set_3", std::string(what) + ": the mesh must be a closed triangle mesh");
-    using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh>;
-    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<GeomTraits, Primitive> >;
-    Tree tree(faces(tm).first, faces(tm).second, tm);
-    tree.accelerate_distance_queries();
-    CGAL::Side_of_triangle_mesh<TriangleMesh, GeomTraits> side(tree);
-
-    const auto& dims = engine_.dims();
-    const auto& h = engine_.spacing();
-    const std::size_t n = engine_.size();
-    // the samples within a cell and a half of a face's box get the exact signed distance
-    std::vector<double> values(n, std::numeric_limits<double>::quiet_NaN());
-    std::vector<std::size_t> near;
-    const auto vpm = get(CGAL::vertex_point, tm);
-    for(auto f : faces(tm)) {
-      std::array<double, 3> lo, hi;
-      lo.fill(std::numeric_limits<double>::infinity());
-      hi.fill(-std::numeric_limits<double>::infinity());
-      for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
-        const auto c = Dim::coords(get(vpm, v));
-        for(int a = 0; a < 3; ++a) {
-          lo[a] = (std::min)(lo[a], c[a]);
-          hi[a] = (std::max)(hi[a], c[a]);
-        }
-      }
-      std::array<std::size_t, 3> i0, i1;
-      bool empty = false;
-      for(int a = 0; a < 3; ++a) {
-        const double t0 = std::floor((lo[a] - engine_.origin()[a]) / h[a] - 1.5);
-        const double t1 = std::ceil((hi[a] - engine_.origin()[a]) / h[a] + 1.5);
-        if(!(t1 >= 0 && t0 <= double(dims[a] - 1))) {
-          empty = true;
-          break;
-        }
-        i0[a] = std::size_t((std::max)(t0, 0.0));
-        i1[a] = std::size_t((std::min)(t1, double(dims[a] - 1)));
-      }
-      if(empty)
-        continue;
-      for(std::size_t k = i0[2]; k <= i1[2]; ++k)
-        for(std::size_t j = i0[1]; j <= i1[1]; ++j)
-          for(std::size_t i = i0[0]; i <= i1[0]; ++i) {
-            const std::size_t l = engine_.linear({i, j, k});
-            if(std::isnan(values[l])) {
-              values[l] = 0; // marked; computed below
-              near.push_back(l);
-            }
-          }
-    }
-    internal::parallel_for<ConcurrencyTag>(near.size(), [&](std::size_t s) {
-      const std::size_t l = near[s];
-      const Point_3 p = Dim::point(engine_.position(engine_.unravel(l)));
-      const double d = std::sqrt(CGAL::to_double(tree.squared_distance(p)));
-      values[l] = side(p) == CGAL::ON_BOUNDED_SIDE ? -d : d;
-    }, 64);
-    // the other samples: one side test per connected region of them
-    std::vector<std::size_t> queue;
-    for(std::size_t l0 = 0; l0 < n; ++l0) {
-      if(!std::isnan(values[l0]))
-        continue;
-      const Point_3 p = Dim::point(engine_.position(engine_.unravel(l0)));
-      const double sign = side(p) == CGAL::ON_BOUNDED_SIDE ? -1 : 1;
-      const double far = sign * engine_.far_value();
-      values[l0] = far;
-      queue.assign(1, l0);
-      while(!queue.empty()) {
-        const std::size_t l = queue.back();
-        queue.pop_back();
-        const auto idx = engine_.unravel(l);
-        for(int a = 0; a < 3; ++a)
-          for(long o : {-1L, 1L}) {
-            const long t = long(idx[a]) + o;
-            if(t < 0 || t >= long(dims[a]))
-              continue;
-            auto nb = idx;
-            nb[a] = std::size_t(t);
-            const std::size_t m = engine_.linear(nb);
-            if(std::isnan(values[m])) {
-              values[m] = far;
-              queue.push_back(m);
-            }
-          }
-      }
-    }
+    const std::vector<double> values = internal::mesh_signed_distance<GeomTraits, ConcurrencyTag>(
+      frame(), tm, get_const_property_map(CGAL::vertex_point, tm), engine_.far_value(), "Level_set_3::initialize_from_mesh");
     engine_.initialize([&](std::size_t l) { return values[l]; }, what, Engine::Interface::KEEP);
   }
   /// @}
@@ -593,23 +504,22 @@ public:
   template <class FaceGraph>
   void extract_surface(FaceGraph& mesh) const
   {
-    std::vector<std::array<double, 3> > coords;
-    std::vector<std::array<std::size_t, 3> > triangles;
-    internal::marching_cubes(engine_.dims(), engine_.spacing(), engine_.origin(), engine_.values(),
-                             engine_.far_value(), coords, triangles);
-    using Mesh_point = typename boost::property_traits<
-      typename boost::property_map<FaceGraph, CGAL::vertex_point_t>::type>::value_type;
-    std::vector<Mesh_point> points;
-    points.reserve(coords.size());
-    for(const auto& c : coords)
-      points.emplace_back(c[0], c[1], c[2]);
-    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, mesh);
+    internal::marching_cubes_mesh(frame(), engine_.values(), engine_.far_value(), mesh);
   }
   /// @}
 
 private:
   using Dim = typename Engine::Dim;
   using Coords = typename Engine::Coords;
+  internal::Grid_frame_3 frame() const
+  {
+    internal::Grid_frame_3 g;
+    g.dims = engine_.dims();
+    g.spacing = engine_.spacing();
+    for(int a = 0; a < 3; ++a)
+      g.origin[a] = engine_.origin()[a];
+    return g;
+  }
   Engine engine_;
   Visitor visitor_;
 };
