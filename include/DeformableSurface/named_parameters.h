@@ -35,6 +35,8 @@ CGAL_DS_NAMED_PARAMETER_TAG(spatial_scheme_t, spatial_scheme)
 CGAL_DS_NAMED_PARAMETER_TAG(narrow_band_width_t, narrow_band_width)
 CGAL_DS_NAMED_PARAMETER_TAG(cfl_number_t, cfl_number)
 CGAL_DS_NAMED_PARAMETER_TAG(convergence_tolerance_t, convergence_tolerance)
+CGAL_DS_NAMED_PARAMETER_TAG(topology_changes_t, topology_changes)
+CGAL_DS_NAMED_PARAMETER_TAG(domain_t, domain)
 #undef CGAL_DS_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -63,12 +65,13 @@ CGAL_DS_NAMED_PARAMETER_TAG(convergence_tolerance_t, convergence_tolerance)
   | `global_fraction(f)` | in automatic mode, the fraction of faces above the threshold from which a level is global | `refine_by_fitting_error()` |
   | `maximum_edge_length(l)`, `minimum_edge_length(l)` | edges longer are split, shorter collapsed | `relax_mesh_region()` |
   | `edge_split_visitor(v)` | called as `v(new_vertex, a, b)` for every edge `(a, b)` split, to interpolate vertex properties | the refinements of `subdivision.h` and `adaptive_refinement.h`, `relax_mesh_region()` |
-  | `velocity(v)`, `time_step(dt)`, `speed_function(F)` | the speed of a growing front and its explicit time step | `Tangential_flow_reconstruction_3` |
-  | `target_edge_length(l)`, `collision_distance(d)`, `visited_distance(d)` | the resolution of a reconstruction, how close fronts meet, how close a point is flowed over | `Tangential_flow_reconstruction_3` |
+  | `velocity(v)`, `time_step(dt)`, `speed_function(F)` | the speed of a growing front and its explicit time step | `Tangential_flow_reconstruction_3`, `Intelligent_flow_3` (`time_step`) |
+  | `target_edge_length(l)`, `collision_distance(d)`, `visited_distance(d)` | the resolution of a reconstruction, how close fronts meet, how close a point is flowed over | `Tangential_flow_reconstruction_3`, `Intelligent_flow_3` (the first two) |
   | `maximum_gap_size(d)` | gaps of the sampling up to this wide are bridged; wider ones are holes and borders of an open surface | `Tangential_flow_reconstruction_3` |
   | `number_of_seeds(n)`, `number_of_refinement_levels(n)` | seeds growing at once; levels of detail after the initial shape | `Tangential_flow_reconstruction_3` |
   | `spatial_scheme(s)`, `narrow_band_width(w)` | the upwind scheme of a level set and the half width of its narrow band, in cells | `Level_set_2`, `Level_set_3` |
-  | `cfl_number(c)`, `convergence_tolerance(t)` | the fraction of the stable time step taken; the front change (RMS, in cells per step) under which a level set is stationary | `Level_set_2`, `Level_set_3` |
+  | `cfl_number(c)`, `convergence_tolerance(t)` | the fraction of the stable time step taken; the front change (RMS, in cells per step) under which a level set is stationary | `Level_set_2`, `Level_set_3`, `Intelligent_flow_3` |
+  | `topology_changes(b)`, `domain(box)` | whether colliding fronts merge and thin parts split; the box that a front cannot leave | `Intelligent_flow_3` |
 */
 namespace parameters {
 
@@ -118,6 +121,8 @@ CGAL_DS_NAMED_PARAMETER(spatial_scheme_t, spatial_scheme)
 CGAL_DS_NAMED_PARAMETER(narrow_band_width_t, narrow_band_width)
 CGAL_DS_NAMED_PARAMETER(cfl_number_t, cfl_number)
 CGAL_DS_NAMED_PARAMETER(convergence_tolerance_t, convergence_tolerance)
+CGAL_DS_NAMED_PARAMETER(topology_changes_t, topology_changes)
+CGAL_DS_NAMED_PARAMETER(domain_t, domain)
 /// \endcond
 
 } // namespace parameters

@@ -11,7 +11,9 @@
 #include <CGAL/Origin.h>
 #include <CGAL/number_utils.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 #include <utility>
 
@@ -254,7 +256,10 @@ public:
   \cgalModels `SpeedFunction`
 
   The region speed: `F = v` where the field's value lies in `[low, high]` (the front grows into the
-  region), `-v` elsewhere (it retreats from outside).
+  region), `-v` elsewhere (it retreats from outside). With a ramp `width > 0` the speed is continuous:
+  `F = v clamp(m / width, -1, 1)` with `m = min(x - low, high - x)` the signed margin of the value `x`
+  inside the range, so that a front stops exactly on the iso-surfaces `x = low` and `x = high`
+  instead of chattering across them.
 */
 template <class ScalarField>
 class Region_speed
@@ -262,20 +267,26 @@ class Region_speed
 public:
   /// `terms()` reads the position of the front point only.
   static constexpr bool terms_depend_on_position_only = true;
-  /// The speed of magnitude `v` for the intensity range `[low, high]` of `field`.
-  /// \throws std::invalid_argument if `low > high` or a parameter is not finite.
-  Region_speed(ScalarField field, double low, double high, double v = 1)
-    : field_(std::move(field)), low_(low), high_(high), v_(v)
+  /// The speed of magnitude `v` for the intensity range `[low, high]` of `field`, with a ramp of
+  /// `width` intensity units on each side of the range's ends (0: a step).
+  /// \throws std::invalid_argument if `low > high`, `width < 0` or a parameter is NaN (`high` may be
+  /// `+infinity` and `low` `-infinity`).
+  Region_speed(ScalarField field, double low, double high, double v = 1, double width = 0)
+    : field_(std::move(field)), low_(low), high_(high), v_(v), width_(width)
   {
-    if(!(std::isfinite(low) && std::isfinite(high) && std::isfinite(v)) || low > high)
-      internal::throw_invalid_argument("Region_speed", "parameters 'low' <= 'high' and 'v' must be finite");
+    if(std::isnan(low) || std::isnan(high) || !std::isfinite(v) || !std::isfinite(width) || width < 0 ||
+       !(low <= high) || low == std::numeric_limits<double>::infinity() || high == -std::numeric_limits<double>::infinity())
+      internal::throw_invalid_argument("Region_speed", "parameters 'low' <= 'high', 'v' and 'width' >= 0 must be finite");
   }
-  /// `v` inside the range, `-v` outside.
+  /// `v` inside the range, `-v` outside (continuous across a ramp of `width`).
   template <class FrontPoint>
   double operator()(const FrontPoint& q) const
   {
     const double x = CGAL::to_double(field_.value(q.position));
-    return (x >= low_ && x <= high_) ? v_ : -v_;
+    if(width_ == 0)
+      return (x >= low_ && x <= high_) ? v_ : -v_;
+    const double m = (std::min)(x - low_, high_ - x);
+    return v_ * std::clamp(m / width_, -1.0, 1.0);
   }
   /// The terms of `F`: all propagation.
   template <class FrontPoint>
@@ -286,7 +297,7 @@ public:
 
 private:
   ScalarField field_;
-  double low_, high_, v_;
+  double low_, high_, v_, width_;
 };
 
 /*!

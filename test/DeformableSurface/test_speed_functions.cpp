@@ -53,6 +53,13 @@ TEST_CASE("speed functions follow their formulas with the design's signs", "[spe
   const DS::Region_speed<decltype(g)> region(g, 0, 3, 2);
   CHECK(region(q) == 2);
   CHECK(region(front(P(4, 0, 0), V(1, 0, 0), 0)) == -2);
+  // with a ramp: continuous across the ends of the range, zero on them, v deep inside
+  const DS::Region_speed<decltype(g)> ramp(g, 0, std::numeric_limits<double>::infinity(), 2, 0.5);
+  CHECK(ramp(front(P(0, 0, 0), V(1, 0, 0), 0)) == 0);
+  CHECK(ramp(front(P(0.25, 0, 0), V(1, 0, 0), 0)) == Approx(1));
+  CHECK(ramp(front(P(-0.1, 0, 0), V(1, 0, 0), 0)) == Approx(-0.4));
+  CHECK(ramp(front(P(7, 0, 0), V(1, 0, 0), 0)) == 2);
+  CHECK(ramp(front(P(-7, 0, 0), V(1, 0, 0), 0)) == -2);
 
   // sums, products and a user's lambda
   const auto lambda = [](const FP& p) { return p.position.y() + 10; };
@@ -68,6 +75,8 @@ TEST_CASE("bad speed parameters are rejected", "[speed_functions]")
   CHECK_THROWS_AS(DS::Curvature_speed(std::numeric_limits<double>::infinity()), std::invalid_argument);
   const auto g = DS::make_implicit_field<K>([](const P& p) { return p.x(); });
   CHECK_THROWS_WITH((DS::Region_speed<decltype(g)>(g, 3, 1)), Catch::Contains("low"));
+  CHECK_THROWS_WITH((DS::Region_speed<decltype(g)>(g, 0, 1, 1, -1)), Catch::Contains("width"));
+  CHECK_THROWS_AS((DS::Region_speed<decltype(g)>(g, nan, 1)), std::invalid_argument);
   CHECK_THROWS_AS((DS::Weighted_minimal_surface_speed<decltype(g)>(nan, g)), std::invalid_argument);
 }
 

@@ -1,0 +1,836 @@
+// Copyright (c) 2026 DeformableSurface contributors.
+#ifndef CGAL_DEFORMABLE_SURFACE_INTELLIGENT_FLOW_H
+#define CGAL_DEFORMABLE_SURFACE_INTELLIGENT_FLOW_H
+
+/// \file intelligent_flow.h
+/// The intelligent flow of Duan and Qin: an explicit triangle mesh moved by `ds/dt = F n` with an
+/// application speed `F` (a `SpeedFunction`), kept well shaped by the relaxation toolkit, merging and
+/// splitting on the fly by a local change of its signed distance and a re-extraction.
+
+#include <DeformableSurface/differential_operators.h>
+#include <DeformableSurface/image_field_3.h>
+#include <DeformableSurface/internal/checks.h>
+#include <DeformableSurface/internal/mesh_signed_distance.h>
+#include <DeformableSurface/internal/parallel.h>
+#include <DeformableSurface/internal/spatial_hash.h>
+#include <DeformableSurface/mesh_relaxation.h>
+#include <DeformableSurface/named_parameters.h>
+#include <DeformableSurface/speed_functions.h>
+#include <DeformableSurface/visitor.h>
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/generators.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/tags.h>
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Deformable_surface {
+
+/*!
+  \ingroup PkgDeformableSurfaceModels
+  What an intelligent-flow run did.
+*/
+struct Intelligent_flow_status
+{
+  std::size_t steps = 0;           ///< steps done
+  std::size_t merges = 0;          ///< places where two fronts met and merged
+  std::size_t splits = 0;          ///< places where a thin part of the inside pinched off
+  std::size_t re_extractions = 0;  ///< topology changes (re-extractions of the surface from its signed distance)
+  double time = 0;                 ///< the evolution time reached (sum of the time steps)
+  double last_time_step = 0;       ///< the time step of the last step
+  double front_change = 0;         ///< how fast the surface moves: the RMS displacement of the vertices in the last step, in target edge lengths
+  double seconds = 0;              ///< wall-clock seconds of `run()`
+  bool converged = false;          ///< the surface became stationary (see `convergence_tolerance`)
+  bool vanished = false;           ///< the surface shrank to nothing
+  bool cancelled = false;          ///< a visitor stopped the run
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceModels
+
+  The intelligent flow (Duan and Qin, "PDE-based deformable surfaces"): the closed triangle mesh `tm`
+  evolves by the initial-value problem `ds/dt = F(p, t, H, ...) n`, `s(0) = s0`, where `n` is the
+  outward unit vertex normal, `H` the mean curvature (`-1/r` on a sphere) and `F` an application
+  speed (a model of `SpeedFunction`: the weighted minimal surface flow `F = g (v + H) - grad g . n`
+  of an image, a region speed, a distance to points, their sums...). `F > 0` grows the surface.
+
+  One step:
+  1. the vertex normals and mean curvatures (cotangent formula, `vertex_curvature()`), and `F` at
+     every vertex (an error if it is not finite);
+  2. an explicit step `p += dt F n` with the stable time step `dt = c min(l / max |F|, l^2 / (4 max b))`
+     (`l` the shortest edge, `b` the curvature weight of `F`, `c` the `cfl_number`), or the given
+     `time_step`; vertices stay in the `domain` box;
+  3. collision detection: two vertices closer than the `collision_distance` whose normals face each
+     other (their dot product below `-0.2`), or are at an angle (below `0.2`) while more than four
+     edges apart on the mesh, and that approach each other (by at least a hundredth of the target
+     edge length in the step), are on two sheets of the surface about to meet: where the
+     thin region between them is outside, the fronts merge; where it is inside, the surface splits.
+     The surface is then re-extracted: its signed distance on a grid of a target edge length (AABB
+     tree and side-of-mesh test, as `Level_set_3::initialize_from_mesh()`) is changed near the
+     collisions only (the thin outside samples made inside for a merge, the thin inside samples made
+     outside for a split), and marching cubes gives the new closed, manifold, outward-oriented mesh,
+     which is relaxed. So the mesh never intersects itself, and its topology follows the data;
+  4. the relaxation toolkit (`relax_mesh_region()`: splits, collapses, valence flips, tangential
+     smoothing) keeps edges near the `target_edge_length` as the surface grows or shrinks.
+
+  The run stops when the surface is stationary: the RMS displacement of the vertices stays under
+  `convergence_tolerance` target edge lengths per step for 10 steps.
+
+  \tparam TriangleMesh a model of `MutableFaceGraph` with an internal `vertex_point` property map
+          (tested with `CGAL::Surface_mesh`).
+  \tparam SpeedFunction a model of `SpeedFunction` called with `Front_point<GeomTraits>`.
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+          `CGAL::Parallel_if_available_tag`; the result does not depend on it.
+*/
+template <class TriangleMesh, class SpeedFunction, class ConcurrencyTag = CGAL::Parallel_if_available_tag>
+class Intelligent_flow_3
+{
+public:
+  /// \name Types
+  /// @{
+  using Triangle_mesh = TriangleMesh;
+  using Speed_function = SpeedFunction;
+  using Vertex_point_map = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type;
+  using Point_3 = typename boost::property_traits<Vertex_point_map>::value_type;
+  /// The kernel of the mesh's points.
+  using Geom_traits = typename CGAL::Kernel_traits<Point_3>::Kernel;
+  using Vector_3 = typename Geom_traits::Vector_3;
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  /// @}
+
+  /// \name Creation
+  /// @{
+
+  /*!
+    Prepares the flow of `tm` (kept by reference and changed by `step()`) under `speed`.
+
+    \cgalNamedParamsBegin
+      \cgalParamNBegin{target_edge_length}
+        \cgalParamDescription{the edge length that the relaxation keeps (edges are split above 4/3 of
+          it and collapsed under 3/5 of it) and the spacing of the grid of a re-extraction}
+        \cgalParamType{`double`}
+        \cgalParamDefault{the mean edge length of `tm`}
+      \cgalParamNEnd
+      \cgalParamNBegin{collision_distance}
+        \cgalParamDescription{how close two sheets of the surface come before they merge or split}
+        \cgalParamType{`double`}
+        \cgalParamDefault{1.5 `target_edge_length`}
+      \cgalParamNEnd
+      \cgalParamNBegin{cfl_number}
+        \cgalParamDescription{the fraction of the stable time step taken; also the largest move of a
+          vertex in one step, in shortest edge lengths}
+        \cgalParamType{`double`}
+        \cgalParamDefault{0.25}
+      \cgalParamNEnd
+      \cgalParamNBegin{time_step}
+        \cgalParamDescription{a fixed time step instead of the stable one}
+        \cgalParamType{`double`}
+        \cgalParamDefault{0: the stable time step}
+      \cgalParamNEnd
+      \cgalParamNBegin{convergence_tolerance}
+        \cgalParamDescription{the RMS displacement per step, in target edge lengths, under which the surface is stationary}
+        \cgalParamType{`double`}
+        \cgalParamDefault{`1e-3`}
+      \cgalParamNEnd
+      \cgalParamNBegin{number_of_iterations}
+        \cgalParamDescription{the most steps of `run()`}
+        \cgalParamType{`unsigned int`}
+        \cgalParamDefault{10000}
+      \cgalParamNEnd
+      \cgalParamNBegin{topology_changes}
+        \cgalParamDescription{whether colliding sheets merge or split (else they stop where they meet)}
+        \cgalParamType{`bool`}
+        \cgalParamDefault{`true`}
+      \cgalParamNEnd
+      \cgalParamNBegin{domain}
+        \cgalParamDescription{a box the vertices cannot leave (for an image: its bounding box)}
+        \cgalParamType{`CGAL::Bbox_3`}
+        \cgalParamDefault{unbounded}
+      \cgalParamNEnd
+      \cgalParamNBegin{number_of_relaxation_steps}
+        \cgalParamDescription{rounds of tangential smoothing of each relaxation}
+        \cgalParamType{`unsigned int`}
+        \cgalParamDefault{1}
+      \cgalParamNEnd
+    \cgalNamedParamsEnd
+
+    \throws std::invalid_argument when `tm` is empty, not a closed triangle mesh, has a non-finite
+    coordinate, encloses a negative volume (inward oriented) or leaves the `domain`, or a parameter
+    is out of range (`tm` is unchanged).
+  */
+  template <class NamedParameters = parameters::Default_named_parameters>
+  Intelligent_flow_3(TriangleMesh& tm, SpeedFunction speed, const NamedParameters& np = parameters::default_values())
+    : tm_(tm), vpm_(get(CGAL::vertex_point, tm)), speed_(std::move(speed))
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    if(faces(tm).empty())
+      internal::throw_invalid_argument(where_, "the mesh is empty");
+    if(!CGAL::is_triangle_mesh(tm) || !CGAL::is_closed(tm))
+      internal::throw_invalid_argument(where_, "the mesh must be a closed triangle mesh");
+    for(auto v : vertices(tm))
+      if(!internal::is_finite_point_3(get(vpm_, v)))
+        internal::throw_invalid_argument(where_, "the mesh has a non-finite vertex coordinate");
+    if(!(CGAL::to_double(CGAL::Polygon_mesh_processing::volume(tm)) > 0))
+      internal::throw_invalid_argument(where_, "the mesh must enclose a positive volume (faces oriented outward)");
+
+    double mean = 0;
+    std::size_t ne = 0;
+    for(auto e : edges(tm)) {
+      mean += edge_length(halfedge(e, tm));
+      ++ne;
+    }
+    mean /= double(ne);
+    h_ = double(choose_parameter(get_parameter(np, internal_np::target_edge_length), mean));
+    internal::check_positive(h_, where_, "target_edge_length");
+    delta_ = double(choose_parameter(get_parameter(np, internal_np::collision_distance), 1.5 * h_));
+    internal::check_positive(delta_, where_, "collision_distance");
+    cfl_ = double(choose_parameter(get_parameter(np, internal_np::cfl_number), 0.25));
+    internal::check_positive(cfl_, where_, "cfl_number");
+    if(cfl_ > 1)
+      internal::throw_invalid_argument(where_, "parameter 'cfl_number' must be at most 1");
+    fixed_dt_ = double(choose_parameter(get_parameter(np, internal_np::time_step), 0.0));
+    internal::check_non_negative(fixed_dt_, where_, "time_step");
+    tolerance_ = double(choose_parameter(get_parameter(np, internal_np::convergence_tolerance), 1e-3));
+    internal::check_non_negative(tolerance_, where_, "convergence_tolerance");
+    max_iterations_ = std::size_t(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 10000u));
+    topology_ = bool(choose_parameter(get_parameter(np, internal_np::topology_changes), true));
+    smoothing_ = unsigned(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_relaxation_steps), 1u));
+    const CGAL::Bbox_3 unbounded(-inf(), -inf(), -inf(), inf(), inf(), inf());
+    domain_ = choose_parameter(get_parameter(np, internal_np::domain), unbounded);
+    if(!(domain_.xmin() <= domain_.xmax() && domain_.ymin() <= domain_.ymax() && domain_.zmin() <= domain_.zmax()))
+      internal::throw_invalid_argument(where_, "parameter 'domain' must be a non-empty box");
+    for(auto v : vertices(tm)) {
+      const auto& p = get(vpm_, v);
+      if(!(CGAL::to_double(p.x()) >= domain_.xmin() && CGAL::to_double(p.x()) <= domain_.xmax() &&
+           CGAL::to_double(p.y()) >= domain_.ymin() && CGAL::to_double(p.y()) <= domain_.ymax() &&
+           CGAL::to_double(p.z()) >= domain_.zmin() && CGAL::to_double(p.z()) <= domain_.zmax()))
+        internal::throw_invalid_argument(where_, "the mesh must lie inside the domain (a seed outside the image?)");
+    }
+  }
+  /// @}
+
+  /// \name Evolution
+  /// @{
+
+  /*!
+    One step of the flow (see the class description); `false` when the surface is stationary or
+    vanished.
+    \throws std::runtime_error when the speed is not finite at a vertex (the mesh is left as it was
+    before the step).
+  */
+  bool step()
+  {
+    if(vanished_ || faces(tm_).empty()) {
+      vanished_ = true;
+      return false;
+    }
+    evaluate();
+    const double dt = time_step();
+    double sum2 = 0;
+    for(std::size_t i = 0; i < verts_.size(); ++i) {
+      const double d = dt * speed_value_[i];
+      sum2 += d * d;
+      put(vpm_, verts_[i], clamped(get(vpm_, verts_[i]) + d * normal_[i]));
+      max_move_ = (std::max)(max_move_, std::abs(d));
+    }
+    moved_since_relax_ += max_move_;
+    max_move_ = 0;
+    time_ += dt;
+    last_dt_ = dt;
+    ++steps_;
+    front_change_ = verts_.empty() ? 0 : std::sqrt(sum2 / double(verts_.size())) / h_;
+    calm_ = front_change_ <= tolerance_ ? calm_ + 1 : 0;
+
+    bool changed = false;
+    if(topology_) {
+      collisions_.clear();
+      detect_collisions();
+      if(!collisions_.empty()) {
+        re_extract();
+        changed = true;
+      }
+    }
+    if(!changed && moved_since_relax_ >= 0.2 * h_)
+      relax(smoothing_);
+    if(faces(tm_).empty())
+      vanished_ = true;
+    converged_ = !vanished_ && calm_ >= stationary_steps;
+    return !(converged_ || vanished_);
+  }
+
+  /*!
+    Runs `step()` until the surface is stationary or vanishes, `number_of_iterations` steps are
+    done, or the visitor (a model of `Visitor`) returns `false`. The visitor is called after every
+    step (`energy` is the front change) and its `on_topology_change()` hook, when it has one, after
+    every merge or split.
+  */
+  template <class Visitor = Default_visitor>
+  Intelligent_flow_status run(Visitor&& visitor = Visitor())
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const std::size_t first = steps_;
+    bool cancelled = false;
+    while(steps_ - first < max_iterations_) {
+      const std::size_t changes = re_extractions_;
+      const bool go_on = step();
+      const Step_report report = step_report(first, "evolving");
+      if(re_extractions_ != changes)
+        internal::visit_topology_change(visitor, report);
+      if(!internal::visit_step(visitor, report)) {
+        cancelled = true;
+        break;
+      }
+      if(!go_on)
+        break;
+    }
+    internal::visit_finish(visitor, step_report(first, converged_ ? "converged" : (vanished_ ? "vanished" : "stopped")));
+    Intelligent_flow_status s = status();
+    s.cancelled = cancelled;
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return s;
+  }
+
+  /// The state reached so far.
+  Intelligent_flow_status status() const
+  {
+    Intelligent_flow_status s;
+    s.steps = steps_;
+    s.merges = merges_;
+    s.splits = splits_;
+    s.re_extractions = re_extractions_;
+    s.time = time_;
+    s.last_time_step = last_dt_;
+    s.front_change = front_change_;
+    s.converged = converged_;
+    s.vanished = vanished_;
+    return s;
+  }
+  /// @}
+
+  /// \name Access
+  /// @{
+  /// The evolving mesh.
+  const TriangleMesh& mesh() const { return tm_; }
+  /// The speed.
+  const SpeedFunction& speed() const { return speed_; }
+  /// The evolution time reached.
+  double time() const { return time_; }
+  /// The target edge length.
+  double target_edge_length() const { return h_; }
+  /// The collision distance.
+  double collision_distance() const { return delta_; }
+  /// @}
+
+private:
+  static constexpr std::size_t stationary_steps = 10;
+  static constexpr const char* where_ = "Intelligent_flow_3";
+  using Front = Front_point<Geom_traits>;
+
+  struct Collision
+  {
+    Point_3 where;
+    bool merge;
+  };
+
+  static double inf() { return std::numeric_limits<double>::infinity(); }
+
+  double edge_length(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor hd) const
+  {
+    return internal::vector_length(get(vpm_, target(hd, tm_)) - get(vpm_, source(hd, tm_)));
+  }
+
+  Point_3 clamped(const Point_3& p) const
+  {
+    return Point_3(std::clamp(CGAL::to_double(p.x()), domain_.xmin(), domain_.xmax()),
+                   std::clamp(CGAL::to_double(p.y()), domain_.ymin(), domain_.ymax()),
+                   std::clamp(CGAL::to_double(p.z()), domain_.zmin(), domain_.zmax()));
+  }
+
+  // normals, curvatures and speeds at every vertex
+  void evaluate()
+  {
+    verts_.assign(vertices(tm_).begin(), vertices(tm_).end());
+    const std::size_t n = verts_.size();
+    normal_.resize(n);
+    speed_value_.resize(n);
+    curvature_weight_.resize(n);
+    internal::parallel_for<ConcurrencyTag>(n, [&](std::size_t i) {
+      bool boundary = false;
+      const auto c = internal::one_ring_curvature<Geom_traits>(verts_[i], tm_, vpm_, &boundary);
+      Front q;
+      q.position = get(vpm_, verts_[i]);
+      q.normal = c.normal;
+      q.curvature = c.mean_curvature;
+      q.time = time_;
+      normal_[i] = c.normal;
+      speed_value_[i] = CGAL::to_double(speed_(q));
+      if constexpr(internal::Has_speed_terms<SpeedFunction, Front>::value) {
+        curvature_weight_[i] = std::abs(double(speed_.terms(q).curvature_weight));
+      } else {
+        // the curvature weight by a difference quotient, for the stable time step
+        Front r = q;
+        const double e = 1e-3 / h_;
+        r.curvature += e;
+        curvature_weight_[i] = std::abs(CGAL::to_double(speed_(r)) - speed_value_[i]) / e;
+      }
+    }, 256);
+    for(std::size_t i = 0; i < n; ++i)
+      if(!std::isfinite(speed_value_[i]) || !std::isfinite(curvature_weight_[i])) {
+        std::ostringstream os;
+        os.precision(17);
+        os << where_ << ": the speed is not finite at the vertex (" << get(vpm_, verts_[i]) << ")";
+        throw std::runtime_error(os.str());
+      }
+  }
+
+  double time_step()
+  {
+    if(fixed_dt_ > 0)
+      return fixed_dt_;
+    double l = inf();
+    for(auto e : edges(tm_))
+      l = (std::min)(l, edge_length(halfedge(e, tm_)));
+    l = (std::max)(l, 1e-3 * h_);
+    double max_f = 0, max_b = 0;
+    for(std::size_t i = 0; i < speed_value_.size(); ++i) {
+      max_f = (std::max)(max_f, std::abs(speed_value_[i]));
+      max_b = (std::max)(max_b, curvature_weight_[i]);
+    }
+    if(reference_speed_ == 0)
+      reference_speed_ = max_f > 0 ? max_f : 1;
+    // never longer than the first step's move of cfl * h at the first speed, so that a surface
+    // whose speed vanishes everywhere does not take an unbounded step
+    double dt = cfl_ * h_ / reference_speed_;
+    if(max_f > 0)
+      dt = (std::min)(dt, cfl_ * l / max_f);
+    if(max_b > 0)
+      dt = (std::min)(dt, cfl_ * l * l / max_b);
+    return dt;
+  }
+
+  // Pairs of vertices closer than the collision distance that belong to two sheets: their normals
+  // face each other (dot product below -0.2), or they are at an angle (below 0.2) and more than
+  // four edges apart on the mesh; and they approach each other.
+  void detect_collisions()
+  {
+    hash_.clear(delta_);
+    for(std::size_t i = 0; i < verts_.size(); ++i)
+      hash_.insert(get(vpm_, verts_[i]), i);
+    if(!verts_.empty()) // buckets the hash before the parallel queries
+      hash_.for_each_near(get(vpm_, verts_[0]), 0, [](std::size_t, double) {});
+    std::vector<std::vector<Collision> > found(verts_.size());
+    internal::parallel_for<ConcurrencyTag>(verts_.size(), [&](std::size_t i) {
+      const Point_3 p = get(vpm_, verts_[i]);
+      std::vector<vertex_descriptor> ring;
+      bool ring_done = false;
+      hash_.for_each_near(p, delta_, [&](std::size_t j, double) {
+        if(j <= i)
+          return;
+        const double dot = CGAL::to_double(normal_[i] * normal_[j]);
+        if(dot > 0.2)
+          return;
+        if(dot > -0.2) {
+          if(!ring_done) {
+            ring = rings(verts_[i], 4);
+            ring_done = true;
+          }
+          if(std::binary_search(ring.begin(), ring.end(), verts_[j]))
+            return;
+        }
+        const Point_3 q = get(vpm_, verts_[j]);
+        // only sheets that approach each other collide: by a hundredth of an edge in this step at
+        // least (sheets at rest next to each other, the two sides of a thin plate, stay apart)
+        const double closing = last_dt_ * CGAL::to_double((speed_value_[i] * normal_[i] - speed_value_[j] * normal_[j]) * (q - p));
+        if(closing <= 0.01 * h_ * internal::vector_length(q - p))
+          return;
+        // the region between the two sheets is outside when each lies in front of the other
+        const bool merge = CGAL::to_double((q - p) * normal_[i]) > 0;
+        found[i].push_back(Collision{CGAL::midpoint(p, q), merge});
+      });
+    }, 256);
+    for(auto& f : found)
+      collisions_.insert(collisions_.end(), f.begin(), f.end());
+  }
+
+  // the vertices at most k edges from v, sorted
+  std::vector<vertex_descriptor> rings(vertex_descriptor v, int k) const
+  {
+    std::vector<vertex_descriptor> all(1, v), frontier(1, v), next;
+    for(int r = 0; r < k; ++r) {
+      next.clear();
+      for(vertex_descriptor u : frontier)
+        for(vertex_descriptor w : CGAL::vertices_around_target(halfedge(u, tm_), tm_))
+          if(std::find(all.begin(), all.end(), w) == all.end()) {
+            all.push_back(w);
+            next.push_back(w);
+          }
+      frontier.swap(next);
+    }
+    std::sort(all.begin(), all.end());
+    return all;
+  }
+
+  // The surface from its signed distance, changed near the collisions, by marching cubes.
+  void re_extract()
+  {
+    const double s = h_;
+    CGAL::Bbox_3 box;
+    for(auto v : vertices(tm_))
+      box += get(vpm_, v).bbox();
+    internal::Grid_frame_3 grid;
+    const double margin = 2 * s;
+    const double lo[3] = {box.xmin() - margin, box.ymin() - margin, box.zmin() - margin};
+    const double hi[3] = {box.xmax() + margin, box.ymax() + margin, box.zmax() + margin};
+    for(int a = 0; a < 3; ++a) {
+      grid.spacing[a] = s;
+      grid.origin[a] = lo[a];
+      grid.dims[a] = std::size_t(std::ceil((hi[a] - lo[a]) / s)) + 1;
+    }
+    const double far = 4 * s;
+    std::vector<double> phi = internal::mesh_signed_distance<Geom_traits, ConcurrencyTag>(grid, tm_, vpm_, far, where_);
+    // near each collision, the samples of the thin region between the two sheets change side
+    const double reach = delta_ + s;
+    std::size_t merges = 0, splits = 0;
+    std::vector<char> done_merge(phi.size(), 0), done_split(phi.size(), 0);
+    for(const Collision& c : collisions_) {
+      const double x[3] = {CGAL::to_double(c.where.x()), CGAL::to_double(c.where.y()), CGAL::to_double(c.where.z())};
+      std::size_t i0[3], i1[3];
+      for(int a = 0; a < 3; ++a) {
+        i0[a] = std::size_t((std::max)(0.0, std::floor((x[a] - reach - grid.origin[a]) / s)));
+        i1[a] = std::size_t((std::min)(double(grid.dims[a] - 1), std::ceil((x[a] + reach - grid.origin[a]) / s)));
+      }
+      for(std::size_t k = i0[2]; k <= i1[2]; ++k)
+        for(std::size_t j = i0[1]; j <= i1[1]; ++j)
+          for(std::size_t i = i0[0]; i <= i1[0]; ++i) {
+            const std::size_t l = grid.linear(i, j, k);
+            const auto pos = grid.position(l);
+            const double d2 = (pos[0] - x[0]) * (pos[0] - x[0]) + (pos[1] - x[1]) * (pos[1] - x[1]) +
+                              (pos[2] - x[2]) * (pos[2] - x[2]);
+            if(d2 > reach * reach)
+              continue;
+            if(c.merge && phi[l] >= 0 && phi[l] <= delta_) {
+              phi[l] = -0.25 * s;
+              done_merge[l] = 1;
+            } else if(!c.merge && phi[l] < 0 && phi[l] >= -delta_) {
+              phi[l] = 0.25 * s;
+              done_split[l] = 1;
+            }
+          }
+      (c.merge ? merges : splits) += 1;
+    }
+    TriangleMesh fresh;
+    internal::marching_cubes_mesh(grid, phi, far, fresh);
+    CGAL::clear(tm_);
+    CGAL::copy_face_graph(fresh, tm_);
+    vpm_ = get(CGAL::vertex_point, tm_);
+    merges_ += merges > 0 ? 1 : 0;
+    splits_ += splits > 0 ? 1 : 0;
+    ++re_extractions_;
+    calm_ = 0;
+    relax(3);
+  }
+
+  // Relaxes the whole mesh. A split vertex goes on the curve through the edge's ends that the
+  // ends' normals define (the midpoint moved by (n_b - n_a) . (b - a) / 8 along the mean normal,
+  // the sagitta on a sphere), so that the splits of a growing surface do not flatten it.
+  void relax(unsigned smoothing)
+  {
+    if(faces(tm_).empty())
+      return;
+    auto normals = get(CGAL::dynamic_vertex_property_t<Vector_3>(), tm_);
+    std::vector<vertex_descriptor> vs(vertices(tm_).begin(), vertices(tm_).end());
+    std::vector<Vector_3> ns(vs.size());
+    internal::parallel_for<ConcurrencyTag>(vs.size(), [&](std::size_t i) {
+      bool boundary = false;
+      ns[i] = internal::one_ring_curvature<Geom_traits>(vs[i], tm_, vpm_, &boundary).normal;
+    }, 256);
+    for(std::size_t i = 0; i < vs.size(); ++i)
+      put(normals, vs[i], ns[i]);
+    auto on_split = [&](vertex_descriptor v, vertex_descriptor a, vertex_descriptor b) {
+      const Vector_3 na = get(normals, a), nb = get(normals, b);
+      Vector_3 n = na + nb;
+      const double l = internal::vector_length(n);
+      n = l > 0 ? n / l : na;
+      const double bulge = CGAL::to_double((nb - na) * (get(vpm_, b) - get(vpm_, a))) / 8;
+      put(vpm_, v, get(vpm_, v) + bulge * n);
+      put(normals, v, n);
+    };
+    relax_mesh_region(tm_, faces(tm_),
+                      parameters::maximum_edge_length(4.0 / 3.0 * h_,
+                      parameters::minimum_edge_length(0.6 * h_,
+                      parameters::edge_split_visitor(std::ref(on_split),
+                      CGAL::parameters::number_of_relaxation_steps(smoothing)))));
+    moved_since_relax_ = 0;
+  }
+
+  Step_report step_report(std::size_t first, const char* phase) const
+  {
+    Step_report r;
+    r.iteration = steps_;
+    r.maximum_iterations = first + max_iterations_;
+    r.active = static_cast<std::size_t>(num_vertices(tm_));
+    r.energy = front_change_;
+    r.time = time_;
+    r.phase = phase;
+    return r;
+  }
+
+  TriangleMesh& tm_;
+  Vertex_point_map vpm_;
+  SpeedFunction speed_;
+  double h_ = 1, delta_ = 1.5, cfl_ = 0.25, fixed_dt_ = 0, tolerance_ = 1e-3;
+  std::size_t max_iterations_ = 10000;
+  bool topology_ = true;
+  unsigned smoothing_ = 1;
+  CGAL::Bbox_3 domain_;
+
+  std::vector<vertex_descriptor> verts_;
+  std::vector<Vector_3> normal_;
+  std::vector<double> speed_value_, curvature_weight_;
+  std::vector<Collision> collisions_;
+  internal::Spatial_hash_3<std::size_t> hash_;
+  double time_ = 0, last_dt_ = 0, front_change_ = 0, reference_speed_ = 0, moved_since_relax_ = 0, max_move_ = 0;
+  std::size_t steps_ = 0, calm_ = 0, merges_ = 0, splits_ = 0, re_extractions_ = 0;
+  bool converged_ = false, vanished_ = false;
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceModels
+
+  Evolves the closed triangle mesh `tm` by the intelligent flow `ds/dt = F n` with the speed `speed`
+  until it is stationary (see `Intelligent_flow_3`, whose named parameters it takes, plus `visitor`).
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{visitor}
+      \cgalParamDescription{called after every step}
+      \cgalParamType{a model of `Visitor`}
+      \cgalParamDefault{`Default_visitor`}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+*/
+template <class TriangleMesh, class SpeedFunction, class NamedParameters = parameters::Default_named_parameters>
+Intelligent_flow_status evolve_surface(TriangleMesh& tm, const SpeedFunction& speed,
+                                       const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Intelligent_flow_3<TriangleMesh, SpeedFunction> flow(tm, speed, np);
+  auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor), Default_visitor());
+  return flow.run(visitor);
+}
+
+/*!
+  \ingroup PkgDeformableSurfaceModels
+
+  Adds to `tm` a closed, outward-oriented triangulated sphere of center `c` and radius `r` whose edges
+  are at most about `edge_length` long (an icosahedron refined by Loop subdivision, its vertices
+  projected on the sphere): a seed for `Intelligent_flow_3`.
+
+  \throws std::invalid_argument if `r` or `edge_length` is not positive or `c` not finite.
+*/
+template <class TriangleMesh>
+void add_seed_sphere(TriangleMesh& tm, const typename boost::property_traits<typename boost::property_map<
+                                         TriangleMesh, CGAL::vertex_point_t>::type>::value_type& c,
+                     double r, double edge_length)
+{
+  internal::check_positive(r, "add_seed_sphere", "r");
+  internal::check_positive(edge_length, "add_seed_sphere", "edge_length");
+  if(!internal::is_finite_point_3(c))
+    internal::throw_invalid_argument("add_seed_sphere", "the center must be finite");
+  TriangleMesh sphere;
+  CGAL::make_icosahedron(sphere, c, r);
+  // the icosahedron's edge is 1.05 r; each subdivision halves it
+  double length = 1.05 * r;
+  auto vpm = get(CGAL::vertex_point, sphere);
+  while(length > edge_length) {
+    CGAL::Subdivision_method_3::Loop_subdivision(sphere, CGAL::parameters::number_of_iterations(1));
+    length /= 2;
+    vpm = get(CGAL::vertex_point, sphere);
+    for(auto v : vertices(sphere)) {
+      const auto d = get(vpm, v) - c;
+      const double l = internal::vector_length(d);
+      if(l > 0)
+        put(vpm, v, c + (r / l) * d);
+    }
+  }
+  CGAL::copy_face_graph(sphere, tm);
+}
+
+/*!
+  \ingroup PkgDeformableSurfaceModels
+
+  Adds to `tm` the closed, outward-oriented triangulated surface of the box `box`, with edges at
+  most 4/3 `edge_length`: a start shrinking onto the data for `Intelligent_flow_3`.
+
+  \throws std::invalid_argument if the box is empty or not finite or `edge_length` is not positive.
+*/
+template <class TriangleMesh>
+void add_seed_box(TriangleMesh& tm, const CGAL::Bbox_3& box, double edge_length)
+{
+  using Point = typename boost::property_traits<typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type;
+  internal::check_positive(edge_length, "add_seed_box", "edge_length");
+  if(!(box.xmin() < box.xmax() && box.ymin() < box.ymax() && box.zmin() < box.zmax()) ||
+     !std::isfinite(box.xmin() + box.xmax() + box.ymin() + box.ymax() + box.zmin() + box.zmax()))
+    internal::throw_invalid_argument("add_seed_box", "the box must be finite and not flat");
+  TriangleMesh cube;
+  // make_hexahedron's vertex order: the bottom face p0 p1 p2 p3 counterclockwise seen from below,
+  // and the top face p4..p7 above p0, p3, p2, p1
+  const Point p0(box.xmin(), box.ymin(), box.zmin()), p1(box.xmin(), box.ymax(), box.zmin()),
+              p2(box.xmax(), box.ymax(), box.zmin()), p3(box.xmax(), box.ymin(), box.zmin()),
+              p4(box.xmax(), box.ymin(), box.zmax()), p5(box.xmin(), box.ymin(), box.zmax()),
+              p6(box.xmin(), box.ymax(), box.zmax()), p7(box.xmax(), box.ymax(), box.zmax());
+  CGAL::make_hexahedron(p0, p1, p2, p3, p4, p5, p6, p7, cube);
+  CGAL::Polygon_mesh_processing::triangulate_faces(cube);
+  if(CGAL::to_double(CGAL::Polygon_mesh_processing::volume(cube)) < 0)
+    CGAL::Polygon_mesh_processing::reverse_face_orientations(cube);
+  relax_mesh_region(cube, faces(cube),
+                    parameters::maximum_edge_length(4.0 / 3.0 * edge_length,
+                    parameters::minimum_edge_length(0.6 * edge_length, CGAL::parameters::number_of_relaxation_steps(0u))));
+  CGAL::copy_face_graph(cube, tm);
+}
+
+/*!
+  \ingroup PkgDeformableSurfaceModels
+
+  The speed of the surface extraction from an image: the weighted minimal surface flow with a region
+  balloon, `F = g H - grad g . n + v clamp((I - iso) / width, -1, 1)`, with
+  `g = 1 / (1 + |grad(G_sigma * I)|^2 / lambda^2)` (`Image_field_3::edge_stopping()`). The region
+  term grows the surface where the image is above `iso` and shrinks it below, so the surface stops on
+  the iso-surface; `g H` smooths it where the image is flat and `- grad g . n` pulls it into the
+  image's edges. `sigma` is in world units, `v` in world units per unit time, `width` in intensity units.
+
+  \throws std::invalid_argument if a parameter is not finite, or `sigma`, `lambda` or `width` is
+  not positive.
+*/
+template <class GeomTraits>
+Sum_speed<Weighted_minimal_surface_speed<Image_field_3<GeomTraits> >, Region_speed<Image_field_3<GeomTraits> > >
+make_image_surface_speed(const Image_field_3<GeomTraits>& image, double iso, double v, double width, double sigma,
+                         double lambda)
+{
+  using Image = Image_field_3<GeomTraits>;
+  internal::check_positive(width, "make_image_surface_speed", "width");
+  internal::check_positive(sigma, "make_image_surface_speed", "sigma");
+  internal::check_positive(lambda, "make_image_surface_speed", "lambda");
+  if(!std::isfinite(iso))
+    internal::throw_invalid_argument("make_image_surface_speed", "parameter 'iso' must be finite");
+  return make_sum_speed(Weighted_minimal_surface_speed<Image>(0, image.edge_stopping(sigma, lambda)),
+                        Region_speed<Image>(image, iso, std::numeric_limits<double>::infinity(), v, width));
+}
+
+/*!
+  \ingroup PkgDeformableSurfaceModels
+
+  Seeds placed automatically in an image: one ball in each connected component (6-connectivity) of
+  the voxels whose value lies in `[low, high]`, centered at the component's voxel deepest inside it
+  (the most steps from a voxel outside the range, the first in x-fastest order on ties), of radius
+  half that depth (at least half a voxel). Components of fewer than `minimum_voxels` voxels are
+  skipped. Deterministic; the balls come in the order of their components' first voxels.
+
+  \throws std::invalid_argument if `low > high` or a bound is NaN.
+*/
+template <class GeomTraits>
+std::vector<typename GeomTraits::Sphere_3> automatic_seed_spheres(const Image_field_3<GeomTraits>& image, double low,
+                                                                  double high, std::size_t minimum_voxels = 8)
+{
+  if(!(low <= high))
+    internal::throw_invalid_argument("automatic_seed_spheres", "parameters 'low' <= 'high' must not be NaN");
+  const auto& d = image.dimensions();
+  const std::size_t n = d[0] * d[1] * d[2];
+  const std::vector<double>& values = image.voxels();
+  std::vector<char> in(n);
+  for(std::size_t l = 0; l < n; ++l)
+    in[l] = values[l] >= low && values[l] <= high;
+  const auto neighbors = [&](std::size_t l, auto&& f) {
+    const std::size_t i = l % d[0], j = (l / d[0]) % d[1], k = l / (d[0] * d[1]);
+    if(i > 0) f(l - 1);
+    if(i + 1 < d[0]) f(l + 1);
+    if(j > 0) f(l - d[0]);
+    if(j + 1 < d[1]) f(l + d[0]);
+    if(k > 0) f(l - d[0] * d[1]);
+    if(k + 1 < d[2]) f(l + d[0] * d[1]);
+  };
+  // depth: the steps from a voxel outside the range (or the image's border), by breadth-first layers
+  std::vector<std::size_t> depth(n, 0), layer, next;
+  for(std::size_t l = 0; l < n; ++l) {
+    if(!in[l])
+      continue;
+    std::size_t count = 0;
+    bool outside = false;
+    neighbors(l, [&](std::size_t m) {
+      ++count;
+      outside = outside || !in[m];
+    });
+    if(outside || count < 6) {
+      depth[l] = 1;
+      layer.push_back(l);
+    }
+  }
+  for(std::size_t level = 2; !layer.empty(); ++level) {
+    next.clear();
+    for(std::size_t l : layer)
+      neighbors(l, [&](std::size_t m) {
+        if(in[m] && depth[m] == 0) {
+          depth[m] = level;
+          next.push_back(m);
+        }
+      });
+    layer.swap(next);
+  }
+  // components, each with its deepest voxel
+  std::vector<typename GeomTraits::Sphere_3> seeds;
+  std::vector<char> seen(n, 0);
+  std::vector<std::size_t> stack;
+  const double voxel = (std::min)({image.spacing()[0], image.spacing()[1], image.spacing()[2]});
+  for(std::size_t l0 = 0; l0 < n; ++l0) {
+    if(!in[l0] || seen[l0])
+      continue;
+    std::size_t size = 0, best = l0;
+    seen[l0] = 1;
+    stack.assign(1, l0);
+    while(!stack.empty()) {
+      const std::size_t l = stack.back();
+      stack.pop_back();
+      ++size;
+      if(depth[l] > depth[best] || (depth[l] == depth[best] && l < best))
+        best = l;
+      neighbors(l, [&](std::size_t m) {
+        if(in[m] && !seen[m]) {
+          seen[m] = 1;
+          stack.push_back(m);
+        }
+      });
+    }
+    if(size < minimum_voxels)
+      continue;
+    const double r = (std::max)(0.5, 0.5 * double(depth[best] - 1)) * voxel;
+    const std::size_t i = best % d[0], j = (best / d[0]) % d[1], k = best / (d[0] * d[1]);
+    seeds.emplace_back(image.voxel_position(i, j, k), r * r);
+  }
+  return seeds;
+}
+
+} // namespace Deformable_surface
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,227 @@
+// The intelligent flow: convergence to known surfaces, merging, splitting, genus, mesh validity and
+// no self-intersection after every step, and bad input.
+#include <DeformableSurface/intelligent_flow.h>
+#include <DeformableSurface/mesh_topology.h>
+#include <DeformableSurface/speed_functions.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include "test_helpers.h"
+#include "test_shapes.h"
+
+#include <cmath>
+#include <string>
+#include <limits>
+#include <vector>
+
+namespace DS = CGAL::Deformable_surface;
+namespace DSP = DS::parameters;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P3 = K::Point_3;
+using Mesh = CGAL::Surface_mesh<P3>;
+using Image = DS::Image_field_3<K>;
+
+namespace {
+
+// the speed of the image examples: F = g H - grad g . n + v r(I), r the ramp of the region I >= iso
+auto image_speed(const Image& image) { return DS::make_image_surface_speed(image, 0.5, 1, 0.25, 1, 0.05); }
+
+CGAL::Bbox_3 image_box(const Image& image)
+{
+  const auto& d = image.dimensions();
+  return CGAL::Bbox_3(0, 0, 0, double(d[0] - 1), double(d[1] - 1), double(d[2] - 1));
+}
+
+// checks, after every step, that the mesh is valid, closed and free of self-intersections
+struct Checking_visitor
+{
+  explicit Checking_visitor(const Mesh* m) : mesh(m) {}
+  const Mesh* mesh;
+  std::size_t steps = 0, bad = 0;
+  std::string first_bad;
+  bool operator()(const DS::Step_report&)
+  {
+    ++steps;
+    const char* what = !CGAL::is_valid_polygon_mesh(*mesh) ? "invalid"
+                       : !CGAL::is_closed(*mesh)          ? "not closed"
+                       : PMP::does_self_intersect(*mesh)  ? "self-intersecting"
+                                                          : nullptr;
+    if(what != nullptr && bad++ == 0)
+      first_bad = std::string(what) + " after step " + std::to_string(steps);
+    return true;
+  }
+  std::string changes;
+  void on_topology_change(const DS::Step_report& r) { changes += " " + std::to_string(r.iteration); }
+};
+
+double mean_distance(const Mesh& m, const ds_test::Sdf& sdf)
+{
+  double sum = 0;
+  for(auto v : m.vertices()) {
+    const P3& p = m.point(v);
+    sum += std::abs(sdf(p.x(), p.y(), p.z()));
+  }
+  return sum / double(m.number_of_vertices());
+}
+
+} // namespace
+
+TEST_CASE("a seed in a ball image converges to the ball's radius", "[intelligent_flow]")
+{
+  const double r = 9, c = 15.3;
+  const auto sdf = ds_test::ball_sdf(c, c, c, r);
+  const Image image = ds_test::shape_image<K>(sdf, 32);
+  Mesh m;
+  DS::add_seed_sphere(m, P3(c, c, c), 3, 1);
+  Checking_visitor check(&m);
+  DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
+    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image_box(image))));
+  const auto s = flow.run(check);
+  CHECK(s.converged);
+  INFO(check.first_bad << " changes at" << check.changes);
+  CHECK(check.bad == 0);
+  double worst = 0;
+  for(auto v : m.vertices())
+    worst = (std::max)(worst, std::abs(sdf(m.point(v).x(), m.point(v).y(), m.point(v).z())));
+  CHECK(worst < 0.5);
+  CHECK(mean_distance(m, sdf) < 0.15);
+  const auto t = DS::mesh_topology(m);
+  CHECK(t.components == 1);
+  CHECK(t.genus == 0);
+}
+
+TEST_CASE("two seeds in a dumbbell image merge into one genus-0 surface", "[intelligent_flow]")
+{
+  // two balls of radius 7 joined by a neck of radius 3
+  const auto sdf = ds_test::union_sdf(ds_test::union_sdf(ds_test::ball_sdf(12.2, 16.1, 16.3, 7), ds_test::ball_sdf(35.2, 16.1, 16.3, 7)),
+                                      ds_test::rod_sdf(12.2, 35.2, 16.1, 16.3, 3));
+  const Image image = ds_test::shape_image<K>(sdf, 48);
+  Mesh m;
+  DS::add_seed_sphere(m, P3(12.2, 16.1, 16.3), 3, 1);
+  DS::add_seed_sphere(m, P3(35.2, 16.1, 16.3), 3, 1);
+  CHECK(DS::mesh_topology(m).components == 2);
+  Checking_visitor check(&m);
+  DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
+    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image_box(image))));
+  const auto s = flow.run(check);
+  WARN("steps " << s.steps << " merges " << s.merges << " splits " << s.splits << " mean " << mean_distance(m, sdf));
+  CHECK(s.converged);
+  CHECK(s.merges >= 1);
+  INFO(check.first_bad << " changes at" << check.changes);
+  CHECK(check.bad == 0);
+  const auto t = DS::mesh_topology(m);
+  CHECK(t.components == 1);
+  CHECK(t.genus == 0);
+  CHECK(mean_distance(m, sdf) < 0.15);
+}
+
+TEST_CASE("a box shrinking onto two separate balls splits into two surfaces", "[intelligent_flow]")
+{
+  const auto sdf = ds_test::union_sdf(ds_test::ball_sdf(11.7, 16.2, 16.1, 7), ds_test::ball_sdf(29.7, 16.2, 16.1, 7));
+  const Image image = ds_test::shape_image<K>(sdf, 42);
+  Mesh m;
+  DS::add_seed_box(m, CGAL::Bbox_3(2, 2, 2, 39, 30, 30), 1);
+  CHECK(CGAL::is_closed(m));
+  Checking_visitor check(&m);
+  DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
+    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image_box(image))));
+  const auto s = flow.run(check);
+  WARN("steps " << s.steps << " merges " << s.merges << " splits " << s.splits << " mean " << mean_distance(m, sdf));
+  CHECK(s.converged);
+  CHECK(s.splits >= 1);
+  INFO(check.first_bad << " changes at" << check.changes);
+  CHECK(check.bad == 0);
+  const auto t = DS::mesh_topology(m);
+  CHECK(t.components == 2);
+  CHECK(t.genus == 0);
+  CHECK(mean_distance(m, sdf) < 0.15);
+}
+
+TEST_CASE("a seed in a solid-torus image ends as one genus-1 surface", "[intelligent_flow]")
+{
+  const double c = 23.7;
+  const auto sdf = ds_test::torus_sdf(c, c, c, 12, 5);
+  const Image image = ds_test::shape_image<K>(sdf, 48);
+  Mesh m;
+  DS::add_seed_sphere(m, P3(c + 12, c, c), 2.5, 1);
+  Checking_visitor check(&m);
+  DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
+    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image_box(image))));
+  const auto s = flow.run(check);
+  WARN("steps " << s.steps << " merges " << s.merges << " splits " << s.splits << " mean " << mean_distance(m, sdf));
+  CHECK(s.converged);
+  INFO(check.first_bad << " changes at" << check.changes);
+  CHECK(check.bad == 0);
+  const auto t = DS::mesh_topology(m);
+  CHECK(t.components == 1);
+  CHECK(t.genus == 1);
+  CHECK(mean_distance(m, sdf) < 0.15);
+}
+
+TEST_CASE("the intelligent flow gives clear errors on bad input and leaves the mesh as it was", "[intelligent_flow]")
+{
+  const Image image = ds_test::shape_image<K>(ds_test::ball_sdf(8, 8, 8, 5), 16);
+  using Speed = decltype(image_speed(image));
+  const auto box = DSP::domain(image_box(image));
+  Mesh empty;
+  CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(empty, image_speed(image), box)), Catch::Contains("empty"));
+
+  Mesh outside;
+  DS::add_seed_sphere(outside, P3(40, 8, 8), 2, 1);
+  const std::size_t n = outside.number_of_vertices();
+  CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(outside, image_speed(image), box)), Catch::Contains("inside the domain"));
+  CHECK(outside.number_of_vertices() == n);
+
+  Mesh open = ds_test::hemisphere<K>(4, 12, 3);
+  CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(open, image_speed(image))), Catch::Contains("closed"));
+
+  Mesh inward;
+  DS::add_seed_sphere(inward, P3(8, 8, 8), 2, 1);
+  PMP::reverse_face_orientations(inward);
+  CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(inward, image_speed(image))), Catch::Contains("outward"));
+
+  Mesh seed;
+  DS::add_seed_sphere(seed, P3(8, 8, 8), 2, 1);
+  CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(seed, image_speed(image), DSP::target_edge_length(-1.0))),
+                    Catch::Contains("target_edge_length"));
+  CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(seed, image_speed(image), DSP::cfl_number(2.0))),
+                    Catch::Contains("cfl_number"));
+  CHECK_THROWS_WITH(DS::add_seed_sphere(seed, P3(8, 8, 8), 0, 1), Catch::Contains("'r'"));
+  CHECK_THROWS_WITH(DS::add_seed_box(seed, CGAL::Bbox_3(0, 0, 0, 0, 1, 1), 1), Catch::Contains("box"));
+
+  // a speed that turns NaN: a clear error, and the mesh of the last good step stays valid
+  auto nan_speed = [](const DS::Front_point<K>& q) {
+    return q.time > 0.5 ? std::numeric_limits<double>::quiet_NaN() : 1.0;
+  };
+  DS::Intelligent_flow_3<Mesh, decltype(nan_speed)> flow(seed, nan_speed);
+  CHECK_THROWS_WITH(flow.run(), Catch::Contains("not finite"));
+  CHECK(CGAL::is_valid_polygon_mesh(seed));
+  CHECK(CGAL::is_closed(seed));
+  CHECK(flow.time() > 0);
+}
+
+TEST_CASE("evolve_surface grows a sphere at the constant speed, and the result does not depend on the concurrency tag", "[intelligent_flow]")
+{
+  auto run = [](auto tag) {
+    Mesh m;
+    DS::add_seed_sphere(m, P3(0, 0, 0), 2, 0.5);
+    DS::Intelligent_flow_3<Mesh, DS::Constant_speed, decltype(tag)> flow(m, DS::Constant_speed(1), DSP::target_edge_length(0.5, CGAL::parameters::number_of_iterations(40u)));
+    const auto s = flow.run();
+    std::vector<P3> points(m.points().begin(), m.points().end());
+    return std::make_pair(s.time, points);
+  };
+  const auto a = run(CGAL::Sequential_tag());
+  const auto b = run(CGAL::Parallel_tag());
+  CHECK(a.first == b.first);
+  CHECK(a.second == b.second);
+  Mesh m;
+  DS::add_seed_sphere(m, P3(0, 0, 0), 2, 0.5);
+  const auto s = DS::evolve_surface(m, DS::Constant_speed(1), DSP::target_edge_length(0.5, CGAL::parameters::number_of_iterations(40u)));
+  CHECK(s.steps == 40);
+  for(auto v : m.vertices())
+    CHECK(std::sqrt(CGAL::to_double((m.point(v) - CGAL::ORIGIN).squared_length())) == Approx(2 + s.time).margin(0.05));
+}
