@@ -1,0 +1,159 @@
+// Extraction of the surface of a 3D image by the intelligent flow: seed spheres grow (or a box
+// shrinks) by the weighted minimal surface flow with a region balloon,
+//   F = g H - grad g . n + v r(I),  g = 1 / (1 + |grad(G_sigma * I)|^2 / lambda^2),
+// r(I) = clamp((I - iso) / w, -1, 1), so the surface stops on the iso-surface I = iso, merging and
+// splitting on the way.
+//
+//   segment_image_surface [in.inr|.inr.gz] [out.off] [--iso VALUE] [--seed x,y,z]... [--sigma S]
+//                         [--velocity V] [--lambda L] [--width W] [--edge-length E] [--shrink]
+//                         [--iterations N] [--threads N]
+//
+// Seeds are points in world units, each the center of a small ball; without seeds, one ball goes in
+// each connected region of voxels above the iso-value (automatic seeds). Default: CGAL's
+// skull_2.9.inr at iso-value 2.9.
+#include "example_support.h"
+
+#include <DeformableSurface/image_field_3.h>
+#include <DeformableSurface/intelligent_flow.h>
+#include <DeformableSurface/mesh_topology.h>
+#include <DeformableSurface/speed_functions.h>
+#include <DeformableSurface/visitor.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+namespace DS = CGAL::Deformable_surface;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+using Image = DS::Image_field_3<K>;
+
+namespace {
+
+Point parse_point(const std::string& text)
+{
+  std::istringstream is(text);
+  double v[3];
+  char comma;
+  if(!(is >> v[0] >> comma >> v[1] >> comma >> v[2]) || !is.eof())
+    throw std::invalid_argument("--seed needs x,y,z (got '" + text + "')");
+  return Point(v[0], v[1], v[2]);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  ds_example::Command_line cl(
+    "segment_image_surface", "[in.inr|.inr.gz] [out.off] [options]",
+    {{"iso", "VALUE", "the iso-value of the surface (the region is I >= VALUE)", "2.9"},
+     {"seed", "x,y,z", "a seed point in world units (repeatable; default: one per region above the iso-value)", ""},
+     {"sigma", "S", "the Gaussian smoothing of the image before its gradient, in voxels", "1"},
+     {"velocity", "V", "the balloon velocity v of the region term, in voxels per unit time", "1"},
+     {"lambda", "L", "the edge-stopping contrast of g, in intensity units per voxel (0: a tenth of the range)", "0"},
+     {"width", "W", "the ramp width w of the region term, intensity units (0: an eighth of the range)", "0"},
+     {"edge-length", "E", "the target edge length, in voxels", "1"},
+     {"shrink", "", "start from a box around the image and shrink onto the surface, instead of seeds", ""},
+     {"iterations", "N", "the most steps", "10000"},
+     {"threads", "N", "threads (1: sequential; 0: all cores)", "0"}});
+  try {
+    if(!cl.parse(argc, argv))
+      return EXIT_SUCCESS;
+    const std::string input = cl.positional(0, ds_example::default_data("images/skull_2.9.inr"));
+    const std::string output = cl.positional(1, "image_surface.off");
+    const double iso = cl.get_as<double>("iso");
+    double lambda = cl.get_as<double>("lambda"), width = cl.get_as<double>("width");
+    const double sigma = cl.get_as<double>("sigma"), velocity = cl.get_as<double>("velocity"),
+                 edge = cl.get_as<double>("edge-length");
+    const unsigned iterations = cl.get_as<unsigned>("iterations");
+    const ds_example::Thread_limit limit(cl.get_as<int>("threads"));
+    if(!(edge > 0) || !(sigma > 0) || !(lambda >= 0) || !(width >= 0))
+      throw std::invalid_argument("--edge-length and --sigma must be positive, --lambda and --width not negative");
+
+    const Image image = Image::read(input);
+    const auto& d = image.dimensions();
+    const double voxel = (std::min)({image.spacing()[0], image.spacing()[1], image.spacing()[2]});
+    std::cerr << "read " << input << ": " << d[0] << " x " << d[1] << " x " << d[2] << " voxels of " << voxel << '\n';
+    const auto range = std::minmax_element(image.voxels().begin(), image.voxels().end());
+    const double contrast = *range.second - *range.first;
+    if(!(iso > *range.first && iso < *range.second))
+      throw std::invalid_argument("--iso " + std::to_string(iso) + " is outside the image's range");
+    if(lambda == 0)
+      lambda = contrast / 10 / voxel;
+    if(width == 0)
+      width = contrast / 8;
+    const Point o = image.origin();
+    const CGAL::Bbox_3 domain(o.x(), o.y(), o.z(), o.x() + double(d[0] - 1) * image.spacing()[0],
+                              o.y() + double(d[1] - 1) * image.spacing()[1], o.z() + double(d[2] - 1) * image.spacing()[2]);
+
+    ds_example::Timer timer;
+    const double h = edge * voxel;
+    Mesh mesh;
+    std::size_t seeds = 0;
+    if(cl.has("shrink")) {
+      const double m = h;
+      DS::add_seed_box(mesh, CGAL::Bbox_3(domain.xmin() + m, domain.ymin() + m, domain.zmin() + m, domain.xmax() - m,
+                                          domain.ymax() - m, domain.zmax() - m), h);
+    } else {
+      std::vector<K::Sphere_3> balls;
+      for(const std::string& s : cl.get_all("seed")) {
+        const Point p = parse_point(s);
+        if(!image.contains(p))
+          throw std::invalid_argument("the seed " + s + " is outside the image");
+        balls.emplace_back(p, CGAL::square((std::max)(h, 2 * voxel)));
+      }
+      if(balls.empty())
+        balls = DS::automatic_seed_spheres(image, iso, std::numeric_limits<double>::infinity());
+      if(balls.empty())
+        throw std::invalid_argument("no voxel above the iso-value: no seed");
+      for(const auto& b : balls)
+        DS::add_seed_sphere(mesh, b.center(), std::sqrt(b.squared_radius()), h);
+      seeds = balls.size();
+      std::cerr << seeds << " seed" << (seeds == 1 ? "" : "s") << '\n';
+    }
+
+    const auto speed = DS::make_image_surface_speed(image, iso, velocity * voxel, width, sigma * voxel, lambda);
+    DS::Progress_bar_visitor progress(std::cerr, "intelligent flow");
+    const auto np = DS::parameters::target_edge_length(h, DS::parameters::domain(domain, CGAL::parameters::number_of_iterations(iterations)));
+    DS::Intelligent_flow_status status;
+    auto run = [&](auto tag) {
+      DS::Intelligent_flow_3<Mesh, std::decay_t<decltype(speed)>, decltype(tag)> flow(mesh, speed, np);
+      status = flow.run(std::ref(progress));
+    };
+    if(cl.get_as<int>("threads") == 1)
+      run(CGAL::Sequential_tag());
+    else
+      run(CGAL::Parallel_if_available_tag());
+    const double seconds = timer.seconds();
+    mesh.collect_garbage();
+
+    if(!CGAL::IO::write_polygon_mesh(output, mesh, CGAL::parameters::stream_precision(17)))
+      throw std::runtime_error("cannot write '" + output + "'");
+    std::cerr << "wrote " << output << '\n';
+    const DS::Mesh_topology t = DS::mesh_topology(mesh);
+    ds_example::summary("vertices", t.vertices);
+    ds_example::summary("faces", t.faces);
+    ds_example::summary("components", t.components);
+    ds_example::summary("genus", t.genus);
+    ds_example::summary("steps", status.steps);
+    ds_example::summary("seeds", seeds);
+    ds_example::summary("merges", status.merges);
+    ds_example::summary("splits", status.splits);
+    ds_example::summary("re_extractions", status.re_extractions);
+    ds_example::summary("converged", status.converged ? 1 : 0);
+    ds_example::summary("time", status.time);
+    ds_example::summary("seconds", seconds);
+    return EXIT_SUCCESS;
+  } catch(const std::exception& e) {
+    std::cerr << "segment_image_surface: " << e.what() << '\n';
+    return EXIT_FAILURE;
+  }
+}
