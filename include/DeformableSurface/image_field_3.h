@@ -8,6 +8,7 @@
 #include <DeformableSurface/internal/checks.h>
 #include <DeformableSurface/internal/regular_grid.h>
 
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Image_3.h>
 
 #include <array>
@@ -132,6 +133,15 @@ public:
   const std::vector<double>& voxels() const { return grid_.values(); }
   /// Whether `p` lies in the box spanned by the voxel positions.
   bool contains(const Point_3& p) const { return grid_.contains(to_coords(p)); }
+  /// The box spanned by the voxel positions (the `domain` of a surface evolving in the image).
+  CGAL::Bbox_3 bbox() const
+  {
+    const Point_3 a = voxel_position(0, 0, 0);
+    const auto& d = dimensions();
+    const Point_3 b = voxel_position(d[0] - 1, d[1] - 1, d[2] - 1);
+    return CGAL::Bbox_3(CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z()), CGAL::to_double(b.x()),
+                        CGAL::to_double(b.y()), CGAL::to_double(b.z()));
+  }
   /// @}
 
   /// \name Field

@@ -77,9 +77,11 @@ struct Intelligent_flow_status
   One step:
   1. the vertex normals and mean curvatures (cotangent formula, `vertex_curvature()`), and `F` at
      every vertex (an error if it is not finite);
-  2. an explicit step `p += dt F n` with the stable time step `dt = c min(l / max |F|, l^2 / (4 max b))`
-     (`l` the shortest edge, `b` the curvature weight of `F`, `c` the `cfl_number`), or the given
-     `time_step`; vertices stay in the `domain` box;
+  2. an explicit step `p += dt F n` with the stable time step
+     `dt = min(c l / max |F|, c l^2 / max b, 1 / (2 max |dF/dn|))` (`l` the shortest edge, `b` the
+     curvature weight of `F`, `c` the `cfl_number`, `dF/dn` the rate of change of `F` along the
+     normal, by central differences: the bound that keeps the step from overshooting the surface
+     where `F` vanishes), or the given `time_step`; vertices stay in the `domain` box;
   3. collision detection: two vertices closer than the `collision_distance` whose normals face each
      other (their dot product below `-0.2`), or are at an angle (below `0.2`) while more than four
      edges apart on the mesh, and that approach each other (by at least a hundredth of the target
@@ -108,13 +110,17 @@ class Intelligent_flow_3
 public:
   /// \name Types
   /// @{
-  using Triangle_mesh = TriangleMesh;
-  using Speed_function = SpeedFunction;
+  using Triangle_mesh = TriangleMesh;   ///< the mesh type
+  using Speed_function = SpeedFunction; ///< the speed type
+  /// The mesh's internal vertex point map.
   using Vertex_point_map = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type;
+  /// The mesh's point type.
   using Point_3 = typename boost::property_traits<Vertex_point_map>::value_type;
   /// The kernel of the mesh's points.
   using Geom_traits = typename CGAL::Kernel_traits<Point_3>::Kernel;
+  /// The kernel's vector type.
   using Vector_3 = typename Geom_traits::Vector_3;
+  /// The mesh's vertex type.
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
   /// @}
 
@@ -330,6 +336,7 @@ public:
 
   /// \name Access
   /// @{
+
   /// The evolving mesh.
   const TriangleMesh& mesh() const { return tm_; }
   /// The speed.
@@ -375,6 +382,7 @@ private:
     normal_.resize(n);
     speed_value_.resize(n);
     curvature_weight_.resize(n);
+    stiffness_.resize(n);
     internal::parallel_for<ConcurrencyTag>(n, [&](std::size_t i) {
       bool boundary = false;
       const auto c = internal::one_ring_curvature<Geom_traits>(verts_[i], tm_, vpm_, &boundary);
@@ -385,6 +393,15 @@ private:
       q.time = time_;
       normal_[i] = c.normal;
       speed_value_[i] = CGAL::to_double(speed_(q));
+      // the rate of change of F along the normal (an explicit step overshoots the surface where
+      // F = 0 when dt |dF/dn| > 1, and oscillates about it when above 2)
+      {
+        const double e = 0.25 * h_;
+        Front a = q, b = q;
+        a.position = q.position + e * c.normal;
+        b.position = q.position - e * c.normal;
+        stiffness_[i] = std::abs(CGAL::to_double(speed_(a)) - CGAL::to_double(speed_(b))) / (2 * e);
+      }
       if constexpr(internal::Has_speed_terms<SpeedFunction, Front>::value) {
         curvature_weight_[i] = std::abs(double(speed_.terms(q).curvature_weight));
       } else {
@@ -396,7 +413,7 @@ private:
       }
     }, 256);
     for(std::size_t i = 0; i < n; ++i)
-      if(!std::isfinite(speed_value_[i]) || !std::isfinite(curvature_weight_[i])) {
+      if(!std::isfinite(speed_value_[i]) || !std::isfinite(curvature_weight_[i]) || !std::isfinite(stiffness_[i])) {
         std::ostringstream os;
         os.precision(17);
         os << where_ << ": the speed is not finite at the vertex (" << get(vpm_, verts_[i]) << ")";
@@ -412,10 +429,11 @@ private:
     for(auto e : edges(tm_))
       l = (std::min)(l, edge_length(halfedge(e, tm_)));
     l = (std::max)(l, 1e-3 * h_);
-    double max_f = 0, max_b = 0;
+    double max_f = 0, max_b = 0, max_k = 0;
     for(std::size_t i = 0; i < speed_value_.size(); ++i) {
       max_f = (std::max)(max_f, std::abs(speed_value_[i]));
       max_b = (std::max)(max_b, curvature_weight_[i]);
+      max_k = (std::max)(max_k, stiffness_[i]);
     }
     if(reference_speed_ == 0)
       reference_speed_ = max_f > 0 ? max_f : 1;
@@ -426,6 +444,8 @@ private:
       dt = (std::min)(dt, cfl_ * l / max_f);
     if(max_b > 0)
       dt = (std::min)(dt, cfl_ * l * l / max_b);
+    if(max_k > 0)
+      dt = (std::min)(dt, 0.5 / max_k);
     return dt;
   }
 
@@ -607,7 +627,7 @@ private:
 
   std::vector<vertex_descriptor> verts_;
   std::vector<Vector_3> normal_;
-  std::vector<double> speed_value_, curvature_weight_;
+  std::vector<double> speed_value_, curvature_weight_, stiffness_;
   std::vector<Collision> collisions_;
   internal::Spatial_hash_3<std::size_t> hash_;
   double time_ = 0, last_dt_ = 0, front_change_ = 0, reference_speed_ = 0, moved_since_relax_ = 0, max_move_ = 0;

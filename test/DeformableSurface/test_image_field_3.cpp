@@ -43,6 +43,7 @@ TEMPLATE_TEST_CASE("trilinear value and gradient reproduce a linear function in 
   const auto img = make_image<K>({7, 5, 9}, {0.5, 0.25, 2.0}, origin, lin);
   CHECK(img.voxel(2, 3, 4) == Approx(lin(-1 + 1.0, 2 + 0.75, 0.5 + 8)));
   CHECK(img.voxel_position(2, 3, 4) == P(0, 2.75, 8.5));
+  CHECK(img.bbox() == CGAL::Bbox_3(-1, 2, 0.5, 2, 3, 16.5));
   for(double x : {-1.0, -0.3, 0.7, 2.0})
     for(double y : {2.0, 2.3, 3.0})
       for(double z : {0.5, 3.3, 16.5}) {

@@ -30,12 +30,6 @@ namespace {
 // the speed of the image examples: F = g H - grad g . n + v r(I), r the ramp of the region I >= iso
 auto image_speed(const Image& image) { return DS::make_image_surface_speed(image, 0.5, 1, 0.25, 1, 0.05); }
 
-CGAL::Bbox_3 image_box(const Image& image)
-{
-  const auto& d = image.dimensions();
-  return CGAL::Bbox_3(0, 0, 0, double(d[0] - 1), double(d[1] - 1), double(d[2] - 1));
-}
-
 // checks, after every step, that the mesh is valid, closed and free of self-intersections
 struct Checking_visitor
 {
@@ -79,7 +73,7 @@ TEST_CASE("a seed in a ball image converges to the ball's radius", "[intelligent
   DS::add_seed_sphere(m, P3(c, c, c), 3, 1);
   Checking_visitor check(&m);
   DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
-    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image_box(image))));
+    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image.bbox())));
   const auto s = flow.run(check);
   CHECK(s.converged);
   INFO(check.first_bad << " changes at" << check.changes);
@@ -106,7 +100,7 @@ TEST_CASE("two seeds in a dumbbell image merge into one genus-0 surface", "[inte
   CHECK(DS::mesh_topology(m).components == 2);
   Checking_visitor check(&m);
   DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
-    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image_box(image))));
+    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image.bbox())));
   const auto s = flow.run(check);
   WARN("steps " << s.steps << " merges " << s.merges << " splits " << s.splits << " mean " << mean_distance(m, sdf));
   CHECK(s.converged);
@@ -128,7 +122,7 @@ TEST_CASE("a box shrinking onto two separate balls splits into two surfaces", "[
   CHECK(CGAL::is_closed(m));
   Checking_visitor check(&m);
   DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
-    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image_box(image))));
+    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image.bbox())));
   const auto s = flow.run(check);
   WARN("steps " << s.steps << " merges " << s.merges << " splits " << s.splits << " mean " << mean_distance(m, sdf));
   CHECK(s.converged);
@@ -150,7 +144,7 @@ TEST_CASE("a seed in a solid-torus image ends as one genus-1 surface", "[intelli
   DS::add_seed_sphere(m, P3(c + 12, c, c), 2.5, 1);
   Checking_visitor check(&m);
   DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
-    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image_box(image))));
+    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image.bbox())));
   const auto s = flow.run(check);
   WARN("steps " << s.steps << " merges " << s.merges << " splits " << s.splits << " mean " << mean_distance(m, sdf));
   CHECK(s.converged);
@@ -166,7 +160,7 @@ TEST_CASE("the intelligent flow gives clear errors on bad input and leaves the m
 {
   const Image image = ds_test::shape_image<K>(ds_test::ball_sdf(8, 8, 8, 5), 16);
   using Speed = decltype(image_speed(image));
-  const auto box = DSP::domain(image_box(image));
+  const auto box = DSP::domain(image.bbox());
   Mesh empty;
   CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(empty, image_speed(image), box)), Catch::Contains("empty"));
 
