@@ -6,7 +6,7 @@
 //
 //   segment_image_surface [in.inr|.inr.gz] [out.off] [--iso VALUE] [--seed x,y,z]... [--sigma S]
 //                         [--velocity V] [--lambda L] [--width W] [--edge-length E] [--shrink]
-//                         [--iterations N] [--threads N]
+//                         [--iterations N] [--tolerance T] [--threads N]
 //
 // Seeds are points in world units, each the center of a small ball; without seeds, one ball goes in
 // each connected region of voxels above the iso-value (automatic seeds). Default: CGAL's
@@ -63,6 +63,7 @@ int main(int argc, char** argv)
      {"edge-length", "E", "the target edge length, in voxels", "1"},
      {"shrink", "", "start from a box around the image and shrink onto the surface, instead of seeds", ""},
      {"iterations", "N", "the most steps", "10000"},
+     {"tolerance", "T", "stationary when the vertices move less than T target edges per step (RMS)", "0.01"},
      {"threads", "N", "threads (1: sequential; 0: all cores)", "0"}});
   try {
     if(!cl.parse(argc, argv))
@@ -74,6 +75,7 @@ int main(int argc, char** argv)
     const double sigma = cl.get_as<double>("sigma"), velocity = cl.get_as<double>("velocity"),
                  edge = cl.get_as<double>("edge-length");
     const unsigned iterations = cl.get_as<unsigned>("iterations");
+    const double tolerance = cl.get_as<double>("tolerance");
     const ds_example::Thread_limit limit(cl.get_as<int>("threads"));
     if(!(edge > 0) || !(sigma > 0) || !(lambda >= 0) || !(width >= 0))
       throw std::invalid_argument("--edge-length and --sigma must be positive, --lambda and --width not negative");
@@ -90,9 +92,7 @@ int main(int argc, char** argv)
       lambda = contrast / 10 / voxel;
     if(width == 0)
       width = contrast / 8;
-    const Point o = image.origin();
-    const CGAL::Bbox_3 domain(o.x(), o.y(), o.z(), o.x() + double(d[0] - 1) * image.spacing()[0],
-                              o.y() + double(d[1] - 1) * image.spacing()[1], o.z() + double(d[2] - 1) * image.spacing()[2]);
+    const CGAL::Bbox_3 domain = image.bbox();
 
     ds_example::Timer timer;
     const double h = edge * voxel;
@@ -114,15 +114,17 @@ int main(int argc, char** argv)
         balls = DS::automatic_seed_spheres(image, iso, std::numeric_limits<double>::infinity());
       if(balls.empty())
         throw std::invalid_argument("no voxel above the iso-value: no seed");
-      for(const auto& b : balls)
+      for(const auto& b : balls) {
+        std::cerr << "seed at " << b.center() << ", radius " << std::sqrt(b.squared_radius()) << '\n';
         DS::add_seed_sphere(mesh, b.center(), std::sqrt(b.squared_radius()), h);
+      }
       seeds = balls.size();
       std::cerr << seeds << " seed" << (seeds == 1 ? "" : "s") << '\n';
     }
 
     const auto speed = DS::make_image_surface_speed(image, iso, velocity * voxel, width, sigma * voxel, lambda);
     DS::Progress_bar_visitor progress(std::cerr, "intelligent flow");
-    const auto np = DS::parameters::target_edge_length(h, DS::parameters::domain(domain, CGAL::parameters::number_of_iterations(iterations)));
+    const auto np = DS::parameters::target_edge_length(h, DS::parameters::domain(domain, DS::parameters::convergence_tolerance(tolerance, CGAL::parameters::number_of_iterations(iterations))));
     DS::Intelligent_flow_status status;
     auto run = [&](auto tag) {
       DS::Intelligent_flow_3<Mesh, std::decay_t<decltype(speed)>, decltype(tag)> flow(mesh, speed, np);

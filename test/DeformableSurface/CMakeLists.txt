@@ -53,3 +53,9 @@ add_test(NAME test_render_py
 add_test(NAME test_level_set_examples
   COMMAND sh -c "'${CMAKE_BINARY_DIR}/bin/level_set_segmentation_2' '${DS_DATA_DIR}/images/coins.png' ls2.txt --iterations 60 --picture ls2.png > ls2.out && grep -q '^components=' ls2.out && grep -q '^iterations=60$' ls2.out && test -s ls2.txt && test -s ls2.png && '${CMAKE_BINARY_DIR}/bin/level_set_segmentation_2' '${DS_DATA_DIR}/images/coins.png' ls2s.txt --seed 60,50,4 --iterations 40 > ls2s.out && grep -q '^components=1$' ls2s.out && '${CMAKE_BINARY_DIR}/bin/level_set_segmentation_3' '${DS_DATA_DIR}/images/liver.inr.gz' ls3.off --iterations 8 --picture ls3.png > ls3.out && grep -q '^components=4$' ls3.out && grep -q '^genus=0$' ls3.out && test -s ls3.off && test -s ls3.png && ! '${CMAKE_BINARY_DIR}/bin/level_set_segmentation_3' --bogus 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/level_set_segmentation_2' /nonexistent.png 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/level_set_segmentation_3' --seed 1,2 2>/dev/null"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The intelligent-flow example on its default data (a short run) and on a seed given by the user;
+# a seed outside the image and a bad option fail with one line.
+add_test(NAME test_intelligent_flow_examples
+  COMMAND sh -c "'${CMAKE_BINARY_DIR}/bin/segment_image_surface' '${DS_DATA_DIR}/images/skull_2.9.inr' if.off --iterations 40 > if.out && grep -q '^components=' if.out && grep -q '^genus=' if.out && grep -q '^steps=40$' if.out && grep -q '^seconds=' if.out && test -s if.off && '${CMAKE_BINARY_DIR}/bin/segment_image_surface' '${DS_DATA_DIR}/images/skull_2.9.inr' ifs.off --seed 120,120,60 --iterations 20 > ifs.out && grep -q '^seeds=1$' ifs.out && ! '${CMAKE_BINARY_DIR}/bin/segment_image_surface' --seed 1000,0,0 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/segment_image_surface' --bogus 2>/dev/null"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
