@@ -1,0 +1,242 @@
+// Surfaces of 3D images: the package's intelligent flow (DS::Intelligent_flow_3 with
+// DS::make_image_surface_speed, automatic seeds) against CGAL's Surface_mesher (make_surface_mesh on
+// a Gray_level_image_3) and Mesh_3's gray-image domain (make_mesh_3, boundary facets), at comparable
+// face counts (the peers' facet size is the flow's target edge length), in one table.
+//
+//   bench_image_surface [--cases a,b,...] [--edge-length E] [--csv FILE]
+//
+// Cases (generated: 64^3 images of unit voxels, anti-aliased, I = clamp(0.5 - sdf, 0, 1), iso 0.5):
+//   ball        a ball of radius 20
+//   torus       a solid torus, R = 16, r = 6
+//   two_balls   two balls of radius 11, 6 voxels apart
+//   dumbbell    two balls of radius 11 joined by a neck of radius 4
+//   cube        a cube of half side 16
+//   skull       CGAL's skull_2.9.inr at iso 2.9 (64^3 voxels of 3.9 mm)
+//   liver       CGAL's liver.inr.gz at iso 127 (438 x 353 x 165 voxels), target edge 2 voxels
+// The flow runs as segment_image_surface does by default (velocity 1 voxel per unit time, ramp width
+// an eighth of the intensity range, sigma 1 voxel, lambda a tenth of the range per voxel, stationary
+// under 0.01 target edge per step). Figures, per method:
+//   seconds           the meshing alone (the flow: seeds, the run; the peers: the domain and the mesher)
+//   faces             triangles of the surface
+//   mean_dist, max_dist  over the vertices, in voxels: |sdf| for the generated shapes (the true
+//                     surface), |I - iso| / |grad I| for the CGAL images (the iso-surface)
+//   small_angles      the fraction of triangles with an angle below 20 degrees
+//   components, genus of the surface (expected for the generated shapes: 1/0, 1/1, 2/0, 1/0, 1/0)
+//   time_ratio        seconds / the Surface_mesher's seconds of the same case
+#include "../../examples/DeformableSurface/example_support.h"
+#include "../../test/DeformableSurface/test_shapes.h"
+#include "bench_support.h"
+
+#include <DeformableSurface/image_field_3.h>
+#include <DeformableSurface/intelligent_flow.h>
+#include <DeformableSurface/mesh_topology.h>
+
+#include <CGAL/Complex_2_in_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Gray_level_image_3.h>
+#include <CGAL/IO/facets_in_complex_2_to_triangle_mesh.h>
+#include <CGAL/facets_in_complex_3_to_triangle_mesh.h>
+#include <CGAL/Implicit_surface_3.h>
+#include <CGAL/Image_3.h>
+#include <CGAL/Labeled_mesh_domain_3.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_default_triangulation_3.h>
+#include <CGAL/make_mesh_3.h>
+#include <CGAL/make_surface_mesh.h>
+
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace DS = CGAL::Deformable_surface;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+using Image = DS::Image_field_3<K>;
+
+namespace {
+
+struct Case
+{
+  std::string name;
+  double iso = 0.5;
+  double edge = 1; // target edge length, in voxels
+  ds_test::Sdf sdf; // empty for the CGAL images
+  std::string file;
+};
+
+std::vector<Case> all_cases()
+{
+  const double c = 31.7;
+  return {
+    {"ball", 0.5, 1, ds_test::ball_sdf(c, c, c, 20), ""},
+    {"torus", 0.5, 1, ds_test::torus_sdf(c, c, c, 16, 6), ""},
+    {"two_balls", 0.5, 1, ds_test::union_sdf(ds_test::ball_sdf(c - 14, c, c, 11), ds_test::ball_sdf(c + 14, c, c, 11)), ""},
+    {"dumbbell", 0.5, 1,
+     ds_test::union_sdf(ds_test::union_sdf(ds_test::ball_sdf(c - 16, c, c, 11), ds_test::ball_sdf(c + 16, c, c, 11)),
+                        ds_test::rod_sdf(c - 16, c + 16, c, c, 4)), ""},
+    {"cube", 0.5, 1, ds_test::box_sdf(c, c, c, 16), ""},
+    {"skull", 2.9, 1, nullptr, "images/skull_2.9.inr"},
+    {"liver", 127, 2, nullptr, "images/liver.inr.gz"},
+  };
+}
+
+// the CGAL image of the package's image (float voxels, x-fastest)
+CGAL::Image_3 to_cgal_image(const Image& image)
+{
+  const auto& d = image.dimensions();
+  const auto& s = image.spacing();
+  _image* im = _createImage(d[0], d[1], d[2], 1, s[0], s[1], s[2], 4, WK_FLOAT, SGN_SIGNED);
+  float* data = static_cast<float*>(im->data);
+  for(std::size_t l = 0; l < image.voxels().size(); ++l)
+    data[l] = float(image.voxels()[l]);
+  return CGAL::Image_3(im);
+}
+
+struct Row
+{
+  std::string method;
+  double seconds = 0;
+  Mesh mesh;
+};
+
+Row run_flow(const Image& image, const Case& c, double voxel)
+{
+  Row r{"intelligent_flow", 0, Mesh()};
+  const double t0 = ds_bench::now_seconds();
+  const double h = c.edge * voxel;
+  for(const auto& b : DS::automatic_seed_spheres(image, c.iso, std::numeric_limits<double>::infinity()))
+    DS::add_seed_sphere(r.mesh, b.center(), std::sqrt(b.squared_radius()), h);
+  const auto range = std::minmax_element(image.voxels().begin(), image.voxels().end());
+  const double contrast = *range.second - *range.first;
+  const auto speed = DS::make_image_surface_speed(image, c.iso, voxel, contrast / 8, voxel, contrast / 10 / voxel);
+  const CGAL::Bbox_3 domain = image.bbox();
+  DS::Intelligent_flow_3<Mesh, std::decay_t<decltype(speed)> > flow(r.mesh, speed,
+                                                                     DS::parameters::target_edge_length(h, DS::parameters::domain(domain,
+                                                                     DS::parameters::convergence_tolerance(0.01))));
+  flow.run();
+  r.seconds = ds_bench::now_seconds() - t0;
+  r.mesh.collect_garbage();
+  return r;
+}
+
+// a point inside the object for the Surface_mesher's bounding sphere: the deepest voxel of the first region
+Point inside_point(const Image& image, double iso)
+{
+  const auto seeds = DS::automatic_seed_spheres(image, iso, std::numeric_limits<double>::infinity());
+  if(seeds.empty())
+    throw std::runtime_error("no voxel above the iso-value");
+  return seeds.front().center();
+}
+
+Row run_surface_mesher(const CGAL::Image_3& cgal_image, const Image& image, const Case& c, double voxel)
+{
+  using Tr = CGAL::Surface_mesh_default_triangulation_3;
+  using C2t3 = CGAL::Complex_2_in_triangulation_3<Tr>;
+  using GT = Tr::Geom_traits;
+  using Gray = CGAL::Gray_level_image_3<GT::FT, GT::Point_3>;
+  using Surface = CGAL::Implicit_surface_3<GT, Gray>;
+  Row r{"surface_mesher", 0, Mesh()};
+  const double t0 = ds_bench::now_seconds();
+  Gray gray(cgal_image, float(c.iso));
+  const Point p = inside_point(image, c.iso);
+  const auto& d = image.dimensions();
+  const double diameter = std::sqrt(CGAL::square(double(d[0]) * image.spacing()[0]) + CGAL::square(double(d[1]) * image.spacing()[1]) +
+                                    CGAL::square(double(d[2]) * image.spacing()[2]));
+  Tr tr;
+  C2t3 c2t3(tr);
+  Surface surface(gray, GT::Sphere_3(GT::Point_3(p.x(), p.y(), p.z()), diameter * diameter), 1e-5);
+  CGAL::Surface_mesh_default_criteria_3<Tr> criteria(30., c.edge * voxel, 0.1 * voxel);
+  CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_tag(), 20);
+  CGAL::facets_in_complex_2_to_triangle_mesh(c2t3, r.mesh);
+  r.seconds = ds_bench::now_seconds() - t0;
+  return r;
+}
+
+Row run_mesh_3(const CGAL::Image_3& cgal_image, const Case& c, double voxel)
+{
+  using Domain = CGAL::Labeled_mesh_domain_3<K>;
+  using Tr = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
+  using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr>;
+  using Criteria = CGAL::Mesh_criteria_3<Tr>;
+  namespace params = CGAL::parameters;
+  Row r{"mesh_3", 0, Mesh()};
+  const double t0 = ds_bench::now_seconds();
+  Domain domain = Domain::create_gray_image_mesh_domain(cgal_image, params::iso_value = float(c.iso), params::value_outside = 0.f);
+  Criteria criteria(params::facet_angle = 30, params::facet_size = c.edge * voxel, params::facet_distance = 0.1 * voxel,
+                    params::cell_radius_edge_ratio = 3);
+  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude());
+  CGAL::facets_in_complex_3_to_triangle_mesh(c3t3, r.mesh);
+  r.seconds = ds_bench::now_seconds() - t0;
+  return r;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  ds_example::Command_line cl("bench_image_surface", "[options]",
+                              {{"cases", "a,b,...", "the cases (ball,torus,two_balls,dumbbell,cube,skull,liver)",
+                                "ball,torus,two_balls,dumbbell,cube,skull,liver"},
+                               {"edge-length", "E", "the target edge length of the generated cases, in voxels", "1"},
+                               {"csv", "FILE", "also write the table as CSV", ""}});
+  try {
+    if(!cl.parse(argc, argv))
+      return EXIT_SUCCESS;
+    std::vector<Case> cases;
+    const std::vector<Case> all = all_cases();
+    for(const std::string& name : ds_bench::split(cl.get("cases"), ',')) {
+      auto it = std::find_if(all.begin(), all.end(), [&](const Case& c) { return c.name == name; });
+      if(it == all.end())
+        throw std::invalid_argument("unknown case '" + name + "'");
+      cases.push_back(*it);
+      if(cases.back().sdf)
+        cases.back().edge = cl.get_as<double>("edge-length");
+    }
+    ds_bench::Table table({"case", "method", "seconds", "faces", "mean_dist", "max_dist", "small_angles", "components",
+                           "genus", "time_ratio"});
+    for(const Case& c : cases) {
+      std::cerr << "== " << c.name << '\n';
+      const Image image = c.sdf ? ds_test::shape_image<K>(c.sdf, 64) : Image::read(ds_example::default_data(c.file));
+      const double voxel = (std::min)({image.spacing()[0], image.spacing()[1], image.spacing()[2]});
+      const CGAL::Image_3 cgal_image = to_cgal_image(image);
+      std::vector<Row> rows;
+      rows.push_back(run_surface_mesher(cgal_image, image, c, voxel));
+      rows.push_back(run_mesh_3(cgal_image, c, voxel));
+      rows.push_back(run_flow(image, c, voxel));
+      for(const Row& r : rows) {
+        double sum = 0, worst = 0;
+        for(auto v : r.mesh.vertices()) {
+          const Point& p = r.mesh.point(v);
+          double e;
+          if(c.sdf) {
+            e = std::abs(c.sdf(p.x(), p.y(), p.z()));
+          } else {
+            const double g = std::sqrt(CGAL::to_double(image.gradient(p).squared_length()));
+            e = g > 0 ? std::abs(CGAL::to_double(image.value(p)) - c.iso) / g / voxel : 0;
+          }
+          sum += e;
+          worst = (std::max)(worst, e);
+        }
+        const DS::Mesh_topology t = DS::mesh_topology(r.mesh);
+        table.add(c.name, r.method, ds_bench::fixed(r.seconds, 3), t.faces,
+                  ds_bench::fixed(sum / double((std::max)(std::size_t(1), std::size_t(r.mesh.number_of_vertices()))), 3),
+                  ds_bench::fixed(worst, 3), ds_bench::fixed(ds_bench::fraction_of_small_angles(r.mesh, 20), 4),
+                  t.components, t.genus, ds_bench::fixed(r.seconds / rows.front().seconds, 2));
+        std::cerr << "  " << r.method << ": " << r.seconds << " s, " << t.faces << " faces\n";
+      }
+    }
+    table.print(std::cout, "Surfaces of 3D images: the intelligent flow against CGAL's Surface_mesher and Mesh_3");
+    table.write_csv_if_asked(cl.get("csv"));
+    return EXIT_SUCCESS;
+  } catch(const std::exception& e) {
+    std::cerr << "bench_image_surface: " << e.what() << '\n';
+    return EXIT_FAILURE;
+  }
+}
