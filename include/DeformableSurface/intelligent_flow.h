@@ -53,8 +53,8 @@ namespace Deformable_surface {
 struct Intelligent_flow_status
 {
   std::size_t steps = 0;           ///< steps done
-  std::size_t merges = 0;          ///< places where two fronts met and merged
-  std::size_t splits = 0;          ///< places where a thin part of the inside pinched off
+  std::size_t merges = 0;          ///< topology changes in which fronts met and merged
+  std::size_t splits = 0;          ///< topology changes in which a thin part of the inside pinched off
   std::size_t re_extractions = 0;  ///< topology changes (re-extractions of the surface from its signed distance)
   double time = 0;                 ///< the evolution time reached (sum of the time steps)
   double last_time_step = 0;       ///< the time step of the last step
