@@ -12,7 +12,9 @@
 //   dumbbell    two balls of radius 11 joined by a neck of radius 4
 //   cube        a cube of half side 16
 //   skull       CGAL's skull_2.9.inr at iso 2.9 (64^3 voxels of 3.9 mm)
-//   liver       CGAL's liver.inr.gz at iso 127 (438 x 353 x 165 voxels), target edge 2 voxels
+//   liver       CGAL's liver.inr.gz at iso 127 (438 x 353 x 165 voxels), target edge 2 voxels; not in
+//               the default list: the Surface_mesher at a facet distance of 0.1 voxel had not
+//               finished after 10 minutes and 15 GB there
 // The flow runs as segment_image_surface does by default (velocity 1 voxel per unit time, ramp width
 // an eighth of the intensity range, sigma 1 voxel, lambda a tenth of the range per voxel, stationary
 // under 0.01 target edge per step). Figures, per method:
@@ -183,7 +185,7 @@ int main(int argc, char** argv)
 {
   ds_example::Command_line cl("bench_image_surface", "[options]",
                               {{"cases", "a,b,...", "the cases (ball,torus,two_balls,dumbbell,cube,skull,liver)",
-                                "ball,torus,two_balls,dumbbell,cube,skull,liver"},
+                                "ball,torus,two_balls,dumbbell,cube,skull"},
                                {"edge-length", "E", "the target edge length of the generated cases, in voxels", "1"},
                                {"csv", "FILE", "also write the table as CSV", ""}});
   try {
