@@ -27,7 +27,6 @@
 #include <cstdlib>
 #include <iostream>
 #include <limits>
-#include <sstream>
 #include <vector>
 
 namespace DS = CGAL::Deformable_surface;
@@ -40,11 +39,7 @@ namespace {
 
 Point parse_point(const std::string& text)
 {
-  std::istringstream is(text);
-  double v[3];
-  char comma;
-  if(!(is >> v[0] >> comma >> v[1] >> comma >> v[2]) || !is.eof())
-    throw std::invalid_argument("--seed needs x,y,z (got '" + text + "')");
+  const std::vector<double> v = ds_example::parse_numbers(text, 3, "seed", "x,y,z");
   return Point(v[0], v[1], v[2]);
 }
 
@@ -71,7 +66,7 @@ int main(int argc, char** argv)
     const std::string input = cl.positional(0, ds_example::default_data("images/skull_2.9.inr"));
     const std::string output = cl.positional(1, "image_surface.off");
     const double iso = cl.get_as<double>("iso");
-    double lambda = cl.get_as<double>("lambda"), width = cl.get_as<double>("width");
+    const double lambda = cl.get_as<double>("lambda"), width = cl.get_as<double>("width");
     const double sigma = cl.get_as<double>("sigma"), velocity = cl.get_as<double>("velocity"),
                  edge = cl.get_as<double>("edge-length");
     const unsigned iterations = cl.get_as<unsigned>("iterations");
@@ -85,13 +80,8 @@ int main(int argc, char** argv)
     const double voxel = (std::min)({image.spacing()[0], image.spacing()[1], image.spacing()[2]});
     std::cerr << "read " << input << ": " << d[0] << " x " << d[1] << " x " << d[2] << " voxels of " << voxel << '\n';
     const auto range = std::minmax_element(image.voxels().begin(), image.voxels().end());
-    const double contrast = *range.second - *range.first;
     if(!(iso > *range.first && iso < *range.second))
       throw std::invalid_argument("--iso " + std::to_string(iso) + " is outside the image's range");
-    if(lambda == 0)
-      lambda = contrast / 10 / voxel;
-    if(width == 0)
-      width = contrast / 8;
     const CGAL::Bbox_3 domain = image.bbox();
 
     ds_example::Timer timer;
@@ -122,7 +112,7 @@ int main(int argc, char** argv)
       std::cerr << seeds << " seed" << (seeds == 1 ? "" : "s") << '\n';
     }
 
-    const auto speed = DS::make_image_surface_speed(image, iso, velocity * voxel, width, sigma * voxel, lambda);
+    const auto speed = DS::make_image_surface_speed(image, iso, velocity * voxel, sigma * voxel, width, lambda / voxel);
     DS::Progress_bar_visitor progress(std::cerr, "intelligent flow");
     const auto np = DS::parameters::target_edge_length(h, DS::parameters::domain(domain, DS::parameters::convergence_tolerance(tolerance, CGAL::parameters::number_of_iterations(iterations))));
     DS::Intelligent_flow_status status;

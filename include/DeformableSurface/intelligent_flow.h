@@ -36,7 +36,6 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -253,15 +252,14 @@ public:
     }
     evaluate();
     const double dt = time_step();
-    double sum2 = 0;
+    double sum2 = 0, max_move = 0;
     for(std::size_t i = 0; i < verts_.size(); ++i) {
       const double d = dt * speed_value_[i];
       sum2 += d * d;
       put(vpm_, verts_[i], clamped(get(vpm_, verts_[i]) + d * normal_[i]));
-      max_move_ = (std::max)(max_move_, std::abs(d));
+      max_move = (std::max)(max_move, std::abs(d));
     }
-    moved_since_relax_ += max_move_;
-    max_move_ = 0;
+    moved_since_relax_ += max_move;
     time_ += dt;
     last_dt_ = dt;
     ++steps_;
@@ -459,13 +457,16 @@ private:
       hash_.insert(get(vpm_, verts_[i]), i);
     if(!verts_.empty()) // buckets the hash before the parallel queries
       hash_.for_each_near(get(vpm_, verts_[0]), 0, [](std::size_t, double) {});
-    std::vector<std::vector<Collision> > found(verts_.size());
+    // each vertex keeps its closest colliding partner (one collision per vertex marks the place)
+    constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+    partner_.assign(verts_.size(), none);
     internal::parallel_for<ConcurrencyTag>(verts_.size(), [&](std::size_t i) {
       const Point_3 p = get(vpm_, verts_[i]);
       std::vector<vertex_descriptor> ring;
       bool ring_done = false;
-      hash_.for_each_near(p, delta_, [&](std::size_t j, double) {
-        if(j <= i)
+      double best = inf();
+      hash_.for_each_near(p, delta_, [&](std::size_t j, double d2) {
+        if(j <= i || d2 > best || (d2 == best && j > partner_[i]))
           return;
         const double dot = CGAL::to_double(normal_[i] * normal_[j]);
         if(dot > 0.2)
@@ -484,13 +485,17 @@ private:
         const double closing = last_dt_ * CGAL::to_double((speed_value_[i] * normal_[i] - speed_value_[j] * normal_[j]) * (q - p));
         if(closing <= 0.01 * h_ * internal::vector_length(q - p))
           return;
-        // the region between the two sheets is outside when each lies in front of the other
-        const bool merge = CGAL::to_double((q - p) * normal_[i]) > 0;
-        found[i].push_back(Collision{CGAL::midpoint(p, q), merge});
+        best = d2;
+        partner_[i] = j;
       });
     }, 256);
-    for(auto& f : found)
-      collisions_.insert(collisions_.end(), f.begin(), f.end());
+    for(std::size_t i = 0; i < verts_.size(); ++i) {
+      if(partner_[i] == none)
+        continue;
+      const Point_3 p = get(vpm_, verts_[i]), q = get(vpm_, verts_[partner_[i]]);
+      // the region between the two sheets is outside when each lies in front of the other
+      collisions_.push_back(Collision{CGAL::midpoint(p, q), CGAL::to_double((q - p) * normal_[i]) > 0});
+    }
   }
 
   // the vertices at most k edges from v, sorted
@@ -532,7 +537,6 @@ private:
     // near each collision, the samples of the thin region between the two sheets change side
     const double reach = delta_ + s;
     std::size_t merges = 0, splits = 0;
-    std::vector<char> done_merge(phi.size(), 0), done_split(phi.size(), 0);
     for(const Collision& c : collisions_) {
       const double x[3] = {CGAL::to_double(c.where.x()), CGAL::to_double(c.where.y()), CGAL::to_double(c.where.z())};
       std::size_t i0[3], i1[3];
@@ -551,10 +555,8 @@ private:
               continue;
             if(c.merge && phi[l] >= 0 && phi[l] <= delta_) {
               phi[l] = -0.25 * s;
-              done_merge[l] = 1;
             } else if(!c.merge && phi[l] < 0 && phi[l] >= -delta_) {
               phi[l] = 0.25 * s;
-              done_split[l] = 1;
             }
           }
       (c.merge ? merges : splits) += 1;
@@ -629,8 +631,9 @@ private:
   std::vector<Vector_3> normal_;
   std::vector<double> speed_value_, curvature_weight_, stiffness_;
   std::vector<Collision> collisions_;
+  std::vector<std::size_t> partner_;
   internal::Spatial_hash_3<std::size_t> hash_;
-  double time_ = 0, last_dt_ = 0, front_change_ = 0, reference_speed_ = 0, moved_since_relax_ = 0, max_move_ = 0;
+  double time_ = 0, last_dt_ = 0, front_change_ = 0, reference_speed_ = 0, moved_since_relax_ = 0;
   std::size_t steps_ = 0, calm_ = 0, merges_ = 0, splits_ = 0, re_extractions_ = 0;
   bool converged_ = false, vanished_ = false;
 };
@@ -738,22 +741,34 @@ void add_seed_box(TriangleMesh& tm, const CGAL::Bbox_3& box, double edge_length)
   `g = 1 / (1 + |grad(G_sigma * I)|^2 / lambda^2)` (`Image_field_3::edge_stopping()`). The region
   term grows the surface where the image is above `iso` and shrinks it below, so the surface stops on
   the iso-surface; `g H` smooths it where the image is flat and `- grad g . n` pulls it into the
-  image's edges. `sigma` is in world units, `v` in world units per unit time, `width` in intensity units.
+  image's edges. `sigma` is in world units, `v` in world units per unit time, `width` in intensity
+  units, `lambda` in intensity units per world unit. `width = 0` takes an eighth of the image's
+  intensity range and `lambda = 0` a tenth of the range per voxel (the smallest voxel side): the
+  defaults of the `segment_image_surface` example.
 
-  \throws std::invalid_argument if a parameter is not finite, or `sigma`, `lambda` or `width` is
-  not positive.
+  \throws std::invalid_argument if a parameter is not finite, `sigma` is not positive, or `width` or
+  `lambda` is negative.
 */
 template <class GeomTraits>
 Sum_speed<Weighted_minimal_surface_speed<Image_field_3<GeomTraits> >, Region_speed<Image_field_3<GeomTraits> > >
-make_image_surface_speed(const Image_field_3<GeomTraits>& image, double iso, double v, double width, double sigma,
-                         double lambda)
+make_image_surface_speed(const Image_field_3<GeomTraits>& image, double iso, double v, double sigma, double width = 0,
+                         double lambda = 0)
 {
   using Image = Image_field_3<GeomTraits>;
-  internal::check_positive(width, "make_image_surface_speed", "width");
   internal::check_positive(sigma, "make_image_surface_speed", "sigma");
-  internal::check_positive(lambda, "make_image_surface_speed", "lambda");
+  internal::check_non_negative(width, "make_image_surface_speed", "width");
+  internal::check_non_negative(lambda, "make_image_surface_speed", "lambda");
   if(!std::isfinite(iso))
     internal::throw_invalid_argument("make_image_surface_speed", "parameter 'iso' must be finite");
+  if(width == 0 || lambda == 0) {
+    const auto range = std::minmax_element(image.voxels().begin(), image.voxels().end());
+    const double contrast = *range.second - *range.first;
+    const double voxel = (std::min)({image.spacing()[0], image.spacing()[1], image.spacing()[2]});
+    if(!(contrast > 0))
+      internal::throw_invalid_argument("make_image_surface_speed", "the image is constant: give 'width' and 'lambda'");
+    width = width == 0 ? contrast / 8 : width;
+    lambda = lambda == 0 ? contrast / 10 / voxel : lambda;
+  }
   return make_sum_speed(Weighted_minimal_surface_speed<Image>(0, image.edge_stopping(sigma, lambda)),
                         Region_speed<Image>(image, iso, std::numeric_limits<double>::infinity(), v, width));
 }

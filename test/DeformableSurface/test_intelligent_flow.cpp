@@ -9,6 +9,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <algorithm>
+
 #include "test_helpers.h"
 #include "test_shapes.h"
 
@@ -28,7 +30,7 @@ using Image = DS::Image_field_3<K>;
 namespace {
 
 // the speed of the image examples: F = g H - grad g . n + v r(I), r the ramp of the region I >= iso
-auto image_speed(const Image& image) { return DS::make_image_surface_speed(image, 0.5, 1, 0.25, 1, 0.05); }
+auto image_speed(const Image& image) { return DS::make_image_surface_speed(image, 0.5, 1, 1, 0.25, 0.05); }
 
 // checks, after every step, that the mesh is valid, closed and free of self-intersections
 struct Checking_visitor
@@ -52,14 +54,34 @@ struct Checking_visitor
   void on_topology_change(const DS::Step_report& r) { changes += " " + std::to_string(r.iteration); }
 };
 
-double mean_distance(const Mesh& m, const ds_test::Sdf& sdf)
+// what a run of the image speed from the seeds in `m` gave
+struct Flow_result
 {
-  double sum = 0;
+  DS::Intelligent_flow_status status;
+  std::size_t bad_steps = 0;
+  std::string first_bad;
+  DS::Mesh_topology topology;
+  double mean_distance = 0, max_distance = 0; // of the vertices to the true surface
+};
+
+Flow_result flow_on_image(Mesh& m, const Image& image, const ds_test::Sdf& sdf)
+{
+  Checking_visitor check(&m);
+  DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
+    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image.bbox())));
+  Flow_result r;
+  r.status = flow.run(check);
+  r.bad_steps = check.bad;
+  r.first_bad = check.first_bad + " (topology changes after steps" + check.changes + ")";
+  r.topology = DS::mesh_topology(m);
   for(auto v : m.vertices()) {
     const P3& p = m.point(v);
-    sum += std::abs(sdf(p.x(), p.y(), p.z()));
+    const double d = std::abs(sdf(p.x(), p.y(), p.z()));
+    r.mean_distance += d;
+    r.max_distance = (std::max)(r.max_distance, d);
   }
-  return sum / double(m.number_of_vertices());
+  r.mean_distance /= double(m.number_of_vertices());
+  return r;
 }
 
 } // namespace
@@ -68,24 +90,16 @@ TEST_CASE("a seed in a ball image converges to the ball's radius", "[intelligent
 {
   const double r = 9, c = 15.3;
   const auto sdf = ds_test::ball_sdf(c, c, c, r);
-  const Image image = ds_test::shape_image<K>(sdf, 32);
   Mesh m;
   DS::add_seed_sphere(m, P3(c, c, c), 3, 1);
-  Checking_visitor check(&m);
-  DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
-    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image.bbox())));
-  const auto s = flow.run(check);
-  CHECK(s.converged);
-  INFO(check.first_bad << " changes at" << check.changes);
-  CHECK(check.bad == 0);
-  double worst = 0;
-  for(auto v : m.vertices())
-    worst = (std::max)(worst, std::abs(sdf(m.point(v).x(), m.point(v).y(), m.point(v).z())));
-  CHECK(worst < 0.5);
-  CHECK(mean_distance(m, sdf) < 0.15);
-  const auto t = DS::mesh_topology(m);
-  CHECK(t.components == 1);
-  CHECK(t.genus == 0);
+  const Flow_result f = flow_on_image(m, ds_test::shape_image<K>(sdf, 32), sdf);
+  CHECK(f.status.converged);
+  INFO(f.first_bad);
+  CHECK(f.bad_steps == 0);
+  CHECK(f.max_distance < 0.5);
+  CHECK(f.mean_distance < 0.15);
+  CHECK(f.topology.components == 1);
+  CHECK(f.topology.genus == 0);
 }
 
 TEST_CASE("two seeds in a dumbbell image merge into one genus-0 surface", "[intelligent_flow]")
@@ -93,67 +107,50 @@ TEST_CASE("two seeds in a dumbbell image merge into one genus-0 surface", "[inte
   // two balls of radius 7 joined by a neck of radius 3
   const auto sdf = ds_test::union_sdf(ds_test::union_sdf(ds_test::ball_sdf(12.2, 16.1, 16.3, 7), ds_test::ball_sdf(35.2, 16.1, 16.3, 7)),
                                       ds_test::rod_sdf(12.2, 35.2, 16.1, 16.3, 3));
-  const Image image = ds_test::shape_image<K>(sdf, 48);
   Mesh m;
   DS::add_seed_sphere(m, P3(12.2, 16.1, 16.3), 3, 1);
   DS::add_seed_sphere(m, P3(35.2, 16.1, 16.3), 3, 1);
   CHECK(DS::mesh_topology(m).components == 2);
-  Checking_visitor check(&m);
-  DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
-    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image.bbox())));
-  const auto s = flow.run(check);
-  WARN("steps " << s.steps << " merges " << s.merges << " splits " << s.splits << " mean " << mean_distance(m, sdf));
-  CHECK(s.converged);
-  CHECK(s.merges >= 1);
-  INFO(check.first_bad << " changes at" << check.changes);
-  CHECK(check.bad == 0);
-  const auto t = DS::mesh_topology(m);
-  CHECK(t.components == 1);
-  CHECK(t.genus == 0);
-  CHECK(mean_distance(m, sdf) < 0.15);
+  const Flow_result f = flow_on_image(m, ds_test::shape_image<K>(sdf, 48), sdf);
+  CHECK(f.status.converged);
+  CHECK(f.status.merges >= 1);
+  INFO(f.first_bad);
+  CHECK(f.bad_steps == 0);
+  CHECK(f.topology.components == 1);
+  CHECK(f.topology.genus == 0);
+  CHECK(f.mean_distance < 0.15);
 }
 
 TEST_CASE("a box shrinking onto two separate balls splits into two surfaces", "[intelligent_flow]")
 {
   const auto sdf = ds_test::union_sdf(ds_test::ball_sdf(11.7, 16.2, 16.1, 7), ds_test::ball_sdf(29.7, 16.2, 16.1, 7));
-  const Image image = ds_test::shape_image<K>(sdf, 42);
   Mesh m;
   DS::add_seed_box(m, CGAL::Bbox_3(2, 2, 2, 39, 30, 30), 1);
   CHECK(CGAL::is_closed(m));
-  Checking_visitor check(&m);
-  DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
-    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image.bbox())));
-  const auto s = flow.run(check);
-  WARN("steps " << s.steps << " merges " << s.merges << " splits " << s.splits << " mean " << mean_distance(m, sdf));
-  CHECK(s.converged);
-  CHECK(s.splits >= 1);
-  INFO(check.first_bad << " changes at" << check.changes);
-  CHECK(check.bad == 0);
-  const auto t = DS::mesh_topology(m);
-  CHECK(t.components == 2);
-  CHECK(t.genus == 0);
-  CHECK(mean_distance(m, sdf) < 0.15);
+  const Flow_result f = flow_on_image(m, ds_test::shape_image<K>(sdf, 42), sdf);
+  CHECK(f.status.converged);
+  CHECK(f.status.splits >= 1);
+  INFO(f.first_bad);
+  CHECK(f.bad_steps == 0);
+  CHECK(f.topology.components == 2);
+  CHECK(f.topology.genus == 0);
+  CHECK(f.mean_distance < 0.15);
 }
 
 TEST_CASE("a seed in a solid-torus image ends as one genus-1 surface", "[intelligent_flow]")
 {
   const double c = 23.7;
   const auto sdf = ds_test::torus_sdf(c, c, c, 12, 5);
-  const Image image = ds_test::shape_image<K>(sdf, 48);
   Mesh m;
   DS::add_seed_sphere(m, P3(c + 12, c, c), 2.5, 1);
-  Checking_visitor check(&m);
-  DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
-    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image.bbox())));
-  const auto s = flow.run(check);
-  WARN("steps " << s.steps << " merges " << s.merges << " splits " << s.splits << " mean " << mean_distance(m, sdf));
-  CHECK(s.converged);
-  INFO(check.first_bad << " changes at" << check.changes);
-  CHECK(check.bad == 0);
-  const auto t = DS::mesh_topology(m);
-  CHECK(t.components == 1);
-  CHECK(t.genus == 1);
-  CHECK(mean_distance(m, sdf) < 0.15);
+  const Flow_result f = flow_on_image(m, ds_test::shape_image<K>(sdf, 48), sdf);
+  CHECK(f.status.converged);
+  CHECK(f.status.merges >= 1);
+  INFO(f.first_bad);
+  CHECK(f.bad_steps == 0);
+  CHECK(f.topology.components == 1);
+  CHECK(f.topology.genus == 1);
+  CHECK(f.mean_distance < 0.15);
 }
 
 TEST_CASE("the intelligent flow gives clear errors on bad input and leaves the mesh as it was", "[intelligent_flow]")
@@ -186,6 +183,17 @@ TEST_CASE("the intelligent flow gives clear errors on bad input and leaves the m
                     Catch::Contains("cfl_number"));
   CHECK_THROWS_WITH(DS::add_seed_sphere(seed, P3(8, 8, 8), 0, 1), Catch::Contains("'r'"));
   CHECK_THROWS_WITH(DS::add_seed_box(seed, CGAL::Bbox_3(0, 0, 0, 0, 1, 1), 1), Catch::Contains("box"));
+
+  CHECK_THROWS_WITH(DS::make_image_surface_speed(image, 0.5, 1, 0), Catch::Contains("sigma"));
+  CHECK_THROWS_WITH(DS::make_image_surface_speed(image, 0.5, 1, 1, -1), Catch::Contains("width"));
+  const Image flat({4, 4, 4}, {1, 1, 1}, P3(0, 0, 0), std::vector<double>(64, 2.0));
+  CHECK_THROWS_WITH(DS::make_image_surface_speed(flat, 0.5, 1, 1), Catch::Contains("constant"));
+  // the defaults: an eighth of the intensity range (here 1) for the ramp, a tenth per voxel for lambda
+  DS::Front_point<K> q;
+  q.position = P3(8, 8, 13.05); // just outside the ball, on the ramp
+  q.normal = K::Vector_3(0, 0, 1);
+  q.curvature = -0.2;
+  CHECK(DS::make_image_surface_speed(image, 0.5, 1, 1)(q) == Approx(DS::make_image_surface_speed(image, 0.5, 1, 1, 0.125, 0.1)(q)));
 
   // a speed that turns NaN: a clear error, and the mesh of the last good step stays valid
   auto nan_speed = [](const DS::Front_point<K>& q) {
