@@ -162,6 +162,24 @@ void summary(const std::string& key, const T& value)
   std::cout << key << '=' << value << '\n';
 }
 
+/// The `n` comma-separated numbers of an option's value (`--seed x,y,z,r`), or an error that says
+/// what `option` needs (`fields`, e.g. "x,y,z,r").
+inline std::vector<double> parse_numbers(const std::string& text, std::size_t n, const std::string& option,
+                                         const std::string& fields)
+{
+  std::istringstream is(text);
+  std::vector<double> v(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    char comma = ',';
+    if((i > 0 && !(is >> comma)) || comma != ',' || !(is >> v[i]))
+      throw std::invalid_argument("--" + option + " needs " + fields + " (got '" + text + "')");
+  }
+  is >> std::ws;
+  if(!is.eof())
+    throw std::invalid_argument("--" + option + " needs " + fields + " (got '" + text + "')");
+  return v;
+}
+
 inline std::string default_data(const std::string& relative) { return std::string(DS_DATA_DIR) + "/" + relative; }
 
 inline std::string extension(const std::string& path)

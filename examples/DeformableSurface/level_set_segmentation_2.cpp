@@ -24,7 +24,6 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 #include <vector>
 
 namespace DS = CGAL::Deformable_surface;
@@ -37,11 +36,7 @@ namespace {
 
 K::Circle_2 parse_seed(const std::string& text)
 {
-  std::istringstream is(text);
-  double v[3];
-  char comma;
-  if(!(is >> v[0] >> comma >> v[1] >> comma >> v[2]) || !is.eof())
-    throw std::invalid_argument("--seed needs x,y,r (got '" + text + "')");
+  const std::vector<double> v = ds_example::parse_numbers(text, 3, "seed", "x,y,r");
   return K::Circle_2(Point(v[0], v[1]), v[2] * v[2]);
 }
 

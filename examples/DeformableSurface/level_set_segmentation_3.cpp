@@ -24,7 +24,6 @@
 #include <cstdlib>
 #include <functional>
 #include <iostream>
-#include <sstream>
 #include <vector>
 
 namespace DS = CGAL::Deformable_surface;
@@ -38,11 +37,7 @@ namespace {
 
 K::Sphere_3 parse_seed(const std::string& text)
 {
-  std::istringstream is(text);
-  double v[4];
-  char comma;
-  if(!(is >> v[0] >> comma >> v[1] >> comma >> v[2] >> comma >> v[3]) || !is.eof())
-    throw std::invalid_argument("--seed needs x,y,z,r (got '" + text + "')");
+  const std::vector<double> v = ds_example::parse_numbers(text, 4, "seed", "x,y,z,r");
   return K::Sphere_3(Point(v[0], v[1], v[2]), v[3] * v[3]);
 }
 
