@@ -12,6 +12,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include "test_helpers.h"
+#include "test_shapes.h"
 
 #include <cmath>
 #include <vector>
@@ -273,18 +274,9 @@ TEST_CASE("the initial front from a mask, a mesh and the sequential and parallel
 TEST_CASE("the geodesic active contour segments a solid torus image as one genus-1 surface", "[level_set]")
 {
   // a 48^3 image of a solid torus (R = 12, r = 5 voxels), anti-aliased: I = 1 inside, 0 outside
-  const std::size_t n = 48;
-  const double R = 12, r = 5, c = 23.7;
-  auto torus_sdf = [&](double x, double y, double z) {
-    const double q = std::sqrt((x - c) * (x - c) + (y - c) * (y - c)) - R;
-    return std::sqrt(q * q + (z - c) * (z - c)) - r;
-  };
-  std::vector<double> voxels(n * n * n);
-  for(std::size_t k = 0; k < n; ++k)
-    for(std::size_t j = 0; j < n; ++j)
-      for(std::size_t i = 0; i < n; ++i)
-        voxels[i + n * (j + n * k)] = std::clamp(0.5 - torus_sdf(double(i), double(j), double(k)), 0.0, 1.0);
-  const DS::Image_field_3<K> image({n, n, n}, {1, 1, 1}, P3(0, 0, 0), voxels);
+  const double R = 12, c = 23.7;
+  const auto torus_sdf = ds_test::torus_sdf(c, c, c, R, 5);
+  const DS::Image_field_3<K> image = ds_test::shape_image<K>(torus_sdf, 48);
   using G = DS::Image_field_3<K>;
   using Speed = DS::Weighted_minimal_surface_speed<G>;
   DS::Level_set_3<K, Speed> ls(image, Speed(1.0, image.edge_stopping(1.0, 0.05)));
