@@ -20,8 +20,9 @@
 // under 0.01 target edge per step). Figures, per method:
 //   seconds           the meshing alone (the flow: seeds, the run; the peers: the domain and the mesher)
 //   faces             triangles of the surface
-//   mean_dist, max_dist  over the vertices, in voxels: |sdf| for the generated shapes (the true
-//                     surface), |I - iso| / |grad I| for the CGAL images (the iso-surface)
+//   mean_dist, max_dist  over the vertices, in voxels: to the true surface (|sdf|) for the generated
+//                     shapes; for the CGAL images, to the Surface_mesher's surface (its vertices are
+//                     on the iso-surface, so its own row is 0)
 //   small_angles      the fraction of triangles with an angle below 20 degrees
 //   components, genus of the surface (expected for the generated shapes: 1/0, 1/1, 2/0, 1/0, 1/0)
 //   time_ratio        seconds / the Surface_mesher's seconds of the same case
@@ -115,12 +116,9 @@ Row run_flow(const Image& image, const Case& c, double voxel)
   const double h = c.edge * voxel;
   for(const auto& b : DS::automatic_seed_spheres(image, c.iso, std::numeric_limits<double>::infinity()))
     DS::add_seed_sphere(r.mesh, b.center(), std::sqrt(b.squared_radius()), h);
-  const auto range = std::minmax_element(image.voxels().begin(), image.voxels().end());
-  const double contrast = *range.second - *range.first;
-  const auto speed = DS::make_image_surface_speed(image, c.iso, voxel, contrast / 8, voxel, contrast / 10 / voxel);
-  const CGAL::Bbox_3 domain = image.bbox();
+  const auto speed = DS::make_image_surface_speed(image, c.iso, voxel, voxel); // the example's defaults
   DS::Intelligent_flow_3<Mesh, std::decay_t<decltype(speed)> > flow(r.mesh, speed,
-                                                                     DS::parameters::target_edge_length(h, DS::parameters::domain(domain,
+                                                                     DS::parameters::target_edge_length(h, DS::parameters::domain(image.bbox(),
                                                                      DS::parameters::convergence_tolerance(0.01))));
   flow.run();
   r.seconds = ds_bench::now_seconds() - t0;
@@ -213,23 +211,15 @@ int main(int argc, char** argv)
       rows.push_back(run_mesh_3(cgal_image, c, voxel));
       rows.push_back(run_flow(image, c, voxel));
       for(const Row& r : rows) {
-        double sum = 0, worst = 0;
-        for(auto v : r.mesh.vertices()) {
-          const Point& p = r.mesh.point(v);
-          double e;
-          if(c.sdf) {
-            e = std::abs(c.sdf(p.x(), p.y(), p.z()));
-          } else {
-            const double g = std::sqrt(CGAL::to_double(image.gradient(p).squared_length()));
-            e = g > 0 ? std::abs(CGAL::to_double(image.value(p)) - c.iso) / g / voxel : 0;
-          }
-          sum += e;
-          worst = (std::max)(worst, e);
-        }
+        const std::vector<Point> vertices(r.mesh.points().begin(), r.mesh.points().end());
+        // generated shapes: the true surface; CGAL's images: the Surface_mesher's surface, whose
+        // vertices lie on the iso-surface
+        const ds_bench::Distance_stats e =
+          c.sdf ? ds_bench::distance_stats(vertices, [&](const Point& p) { return std::abs(c.sdf(p.x(), p.y(), p.z())); })
+                : ds_bench::distances_to_mesh(vertices, rows.front().mesh);
         const DS::Mesh_topology t = DS::mesh_topology(r.mesh);
         table.add(c.name, r.method, ds_bench::fixed(r.seconds, 3), t.faces,
-                  ds_bench::fixed(sum / double((std::max)(std::size_t(1), std::size_t(r.mesh.number_of_vertices()))), 3),
-                  ds_bench::fixed(worst, 3), ds_bench::fixed(ds_bench::fraction_of_small_angles(r.mesh, 20), 4),
+                  ds_bench::fixed(e.mean / voxel, 3), ds_bench::fixed(e.max / voxel, 3), ds_bench::fixed(ds_bench::fraction_of_small_angles(r.mesh, 20), 4),
                   t.components, t.genus, ds_bench::fixed(r.seconds / rows.front().seconds, 2));
         std::cerr << "  " << r.method << ": " << r.seconds << " s, " << t.faces << " faces\n";
       }
