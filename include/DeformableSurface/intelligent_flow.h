@@ -8,6 +8,7 @@
 /// splitting on the fly by a local change of its signed distance and a re-extraction.
 
 #include <DeformableSurface/differential_operators.h>
+#include <DeformableSurface/feature_recovery.h>
 #include <DeformableSurface/image_field_3.h>
 #include <DeformableSurface/internal/checks.h>
 #include <DeformableSurface/internal/mesh_signed_distance.h>
@@ -58,6 +59,7 @@ struct Intelligent_flow_status
   double time = 0;                 ///< the evolution time reached (sum of the time steps)
   double last_time_step = 0;       ///< the time step of the last step
   double front_change = 0;         ///< how fast the surface moves: the RMS displacement of the vertices in the last step, in target edge lengths
+  std::size_t sharp_edges = 0;     ///< edges on the sharp edges recovered at the end of `run()` (see `sharpness_angle`)
   double seconds = 0;              ///< wall-clock seconds of `run()`
   bool converged = false;          ///< the surface became stationary (see `convergence_tolerance`)
   bool vanished = false;           ///< the surface shrank to nothing
@@ -95,7 +97,10 @@ struct Intelligent_flow_status
      smoothing) keeps edges near the `target_edge_length` as the surface grows or shrinks.
 
   The run stops when the surface is stationary: the RMS displacement of the vertices stays under
-  `convergence_tolerance` target edge lengths per step for 10 steps.
+  `convergence_tolerance` target edge lengths per step for 10 steps. The curvature term of a speed
+  rounds the sharp edges and corners of the data off (by about a voxel for an image): at the end of
+  `run()`, `recover_sharp_features()` cuts the mesh along the lines where the flat parts of the
+  surface meet at more than the `sharpness_angle`, and leaves the smooth parts as they are.
 
   \tparam TriangleMesh a model of `MutableFaceGraph` with an internal `vertex_point` property map
           (tested with `CGAL::Surface_mesh`).
@@ -177,6 +182,13 @@ public:
         \cgalParamType{`unsigned int`}
         \cgalParamDefault{1}
       \cgalParamNEnd
+      \cgalParamNBegin{sharpness_angle}
+        \cgalParamDescription{the sharp edges recovered at the end of `run()`: where flat parts of the
+          surface meet with normals at least this angle apart, in degrees (between 10 and 150; 0:
+          none), see `recover_sharp_features()`}
+        \cgalParamType{`double`}
+        \cgalParamDefault{40}
+      \cgalParamNEnd
     \cgalNamedParamsEnd
 
     \throws std::invalid_argument when `tm` is empty, not a closed triangle mesh, has a non-finite
@@ -221,6 +233,9 @@ public:
     max_iterations_ = std::size_t(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 10000u));
     topology_ = bool(choose_parameter(get_parameter(np, internal_np::topology_changes), true));
     smoothing_ = unsigned(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_relaxation_steps), 1u));
+    sharpness_ = double(choose_parameter(get_parameter(np, CGAL::internal_np::sharpness_angle), 40.0));
+    if(!(sharpness_ == 0 || (sharpness_ >= 10 && sharpness_ <= 150)))
+      internal::throw_invalid_argument(where_, "parameter 'sharpness_angle' must be 0 or between 10 and 150 degrees");
     const CGAL::Bbox_3 unbounded(-inf(), -inf(), -inf(), inf(), inf(), inf());
     domain_ = choose_parameter(get_parameter(np, internal_np::domain), unbounded);
     if(!(domain_.xmin() <= domain_.xmax() && domain_.ymin() <= domain_.ymax() && domain_.zmin() <= domain_.zmax()))
@@ -285,9 +300,10 @@ public:
 
   /*!
     Runs `step()` until the surface is stationary or vanishes, `number_of_iterations` steps are
-    done, or the visitor (a model of `Visitor`) returns `false`. The visitor is called after every
-    step (`energy` is the front change) and its `on_topology_change()` hook, when it has one, after
-    every merge or split.
+    done, or the visitor (a model of `Visitor`) returns `false`, then recovers the sharp edges
+    (unless the visitor stopped the run or `sharpness_angle` is 0). The visitor is called after
+    every step (`energy` is the front change), its `on_topology_change()` hook, when it has one,
+    after every merge or split, and its `on_finish()` hook on the final mesh.
   */
   template <class Visitor = Default_visitor>
   Intelligent_flow_status run(Visitor&& visitor = Visitor())
@@ -308,6 +324,8 @@ public:
       if(!go_on)
         break;
     }
+    if(!cancelled && !vanished_ && sharpness_ > 0 && !faces(tm_).empty())
+      sharp_edges_ = recover_sharp_features(tm_, CGAL::parameters::sharpness_angle(sharpness_)).sharp_edges;
     internal::visit_finish(visitor, step_report(first, converged_ ? "converged" : (vanished_ ? "vanished" : "stopped")));
     Intelligent_flow_status s = status();
     s.cancelled = cancelled;
@@ -323,6 +341,7 @@ public:
     s.merges = merges_;
     s.splits = splits_;
     s.re_extractions = re_extractions_;
+    s.sharp_edges = sharp_edges_;
     s.time = time_;
     s.last_time_step = last_dt_;
     s.front_change = front_change_;
@@ -621,7 +640,7 @@ private:
   TriangleMesh& tm_;
   Vertex_point_map vpm_;
   SpeedFunction speed_;
-  double h_ = 1, delta_ = 1.5, cfl_ = 0.25, fixed_dt_ = 0, tolerance_ = 1e-3;
+  double h_ = 1, delta_ = 1.5, cfl_ = 0.25, fixed_dt_ = 0, tolerance_ = 1e-3, sharpness_ = 40;
   std::size_t max_iterations_ = 10000;
   bool topology_ = true;
   unsigned smoothing_ = 1;
@@ -634,7 +653,7 @@ private:
   std::vector<std::size_t> partner_;
   internal::Spatial_hash_3<std::size_t> hash_;
   double time_ = 0, last_dt_ = 0, front_change_ = 0, reference_speed_ = 0, moved_since_relax_ = 0;
-  std::size_t steps_ = 0, calm_ = 0, merges_ = 0, splits_ = 0, re_extractions_ = 0;
+  std::size_t steps_ = 0, calm_ = 0, merges_ = 0, splits_ = 0, re_extractions_ = 0, sharp_edges_ = 0;
   bool converged_ = false, vanished_ = false;
 };
 

@@ -52,6 +52,8 @@ struct Checking_visitor
   }
   std::string changes;
   void on_topology_change(const DS::Step_report& r) { changes += " " + std::to_string(r.iteration); }
+  // the final mesh, after the recovery of the sharp edges
+  void on_finish(const DS::Step_report& r) { (*this)(r); }
 };
 
 // what a run of the image speed from the seeds in `m` gave
@@ -64,11 +66,11 @@ struct Flow_result
   double mean_distance = 0, max_distance = 0; // of the vertices to the true surface
 };
 
-Flow_result flow_on_image(Mesh& m, const Image& image, const ds_test::Sdf& sdf)
+Flow_result flow_on_image(Mesh& m, const Image& image, const ds_test::Sdf& sdf, double sharpness_angle = 40)
 {
   Checking_visitor check(&m);
   DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
-    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image.bbox())));
+    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image.bbox())).sharpness_angle(sharpness_angle));
   Flow_result r;
   r.status = flow.run(check);
   r.bad_steps = check.bad;
@@ -153,6 +155,35 @@ TEST_CASE("a seed in a solid-torus image ends as one genus-1 surface", "[intelli
   CHECK(f.mean_distance < 0.15);
 }
 
+TEST_CASE("a seed in a cube image ends as a cube with sharp edges", "[intelligent_flow]")
+{
+  const double c = 19.7, a = 12.3; // faces off the voxel planes
+  const auto sdf = ds_test::box_sdf(c, c, c, a);
+  const Image image = ds_test::shape_image<K>(sdf, 40);
+  for(const double angle : {40.0, 0.0}) {
+    Mesh m;
+    for(const auto& b : DS::automatic_seed_spheres(image, 0.5, std::numeric_limits<double>::infinity()))
+      DS::add_seed_sphere(m, b.center(), std::sqrt(b.squared_radius()), 1);
+    const Flow_result f = flow_on_image(m, image, sdf, angle);
+    CHECK(f.status.converged);
+    INFO(f.first_bad);
+    CHECK(f.bad_steps == 0);
+    CHECK(f.topology.components == 1);
+    CHECK(f.topology.genus == 0);
+    CHECK(f.mean_distance < 0.15);
+    const double coverage = ds_test::cube_sharp_edge_coverage(m, c, a);
+    if(angle > 0) {
+      // along the middle 80% of its 12 edges, mesh edges of dihedral angle 90 +- 10 degrees
+      CHECK(f.status.sharp_edges > 0);
+      CHECK(coverage >= 0.95);
+    } else {
+      // the curvature term rounds them off
+      CHECK(f.status.sharp_edges == 0);
+      CHECK(coverage < 0.1);
+    }
+  }
+}
+
 TEST_CASE("the intelligent flow gives clear errors on bad input and leaves the mesh as it was", "[intelligent_flow]")
 {
   const Image image = ds_test::shape_image<K>(ds_test::ball_sdf(8, 8, 8, 5), 16);
@@ -179,6 +210,8 @@ TEST_CASE("the intelligent flow gives clear errors on bad input and leaves the m
   DS::add_seed_sphere(seed, P3(8, 8, 8), 2, 1);
   CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(seed, image_speed(image), DSP::target_edge_length(-1.0))),
                     Catch::Contains("target_edge_length"));
+  CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(seed, image_speed(image), CGAL::parameters::sharpness_angle(5))),
+                    Catch::Contains("sharpness_angle"));
   CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(seed, image_speed(image), DSP::cfl_number(2.0))),
                     Catch::Contains("cfl_number"));
   CHECK_THROWS_WITH(DS::add_seed_sphere(seed, P3(8, 8, 8), 0, 1), Catch::Contains("'r'"));
