@@ -3,7 +3,7 @@
 // a Gray_level_image_3) and Mesh_3's gray-image domain (make_mesh_3, boundary facets), at comparable
 // face counts (the peers' facet size is the flow's target edge length), in one table.
 //
-//   bench_image_surface [--cases a,b,...] [--edge-length E] [--csv FILE]
+//   bench_image_surface [--cases a,b,...] [--edge-length E] [--csv FILE] [--meshes DIR]
 //
 // Cases (generated: 64^3 images of unit voxels, anti-aliased, I = clamp(0.5 - sdf, 0, 1), iso 0.5):
 //   ball        a ball of radius 20
@@ -25,6 +25,8 @@
 //                     on the iso-surface, so its own row is 0)
 //   small_angles      the fraction of triangles with an angle below 20 degrees
 //   components, genus of the surface (expected for the generated shapes: 1/0, 1/1, 2/0, 1/0, 1/0)
+//   sharp_edges       the cube: the fraction of the middle 80% of its 12 edges along which the mesh has
+//                     edges of dihedral angle 90 +- 10 degrees (the flow recovers them at the end)
 //   time_ratio        seconds / the Surface_mesher's seconds of the same case
 #include "../../examples/DeformableSurface/example_support.h"
 #include "../../test/DeformableSurface/test_shapes.h"
@@ -47,6 +49,7 @@
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_default_triangulation_3.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/make_mesh_3.h>
 #include <CGAL/make_surface_mesh.h>
 
@@ -74,9 +77,12 @@ struct Case
   std::string file;
 };
 
+// the center of the generated shapes (off the voxel grid), and the cube's half side
+constexpr double shape_center = 31.7, cube_half_side = 16;
+
 std::vector<Case> all_cases()
 {
-  const double c = 31.7;
+  const double c = shape_center;
   return {
     {"ball", 0.5, 1, ds_test::ball_sdf(c, c, c, 20), ""},
     {"torus", 0.5, 1, ds_test::torus_sdf(c, c, c, 16, 6), ""},
@@ -84,7 +90,7 @@ std::vector<Case> all_cases()
     {"dumbbell", 0.5, 1,
      ds_test::union_sdf(ds_test::union_sdf(ds_test::ball_sdf(c - 16, c, c, 11), ds_test::ball_sdf(c + 16, c, c, 11)),
                         ds_test::rod_sdf(c - 16, c + 16, c, c, 4)), ""},
-    {"cube", 0.5, 1, ds_test::box_sdf(c, c, c, 16), ""},
+    {"cube", 0.5, 1, ds_test::box_sdf(c, c, c, cube_half_side), ""},
     {"skull", 2.9, 1, nullptr, "images/skull_2.9.inr"},
     {"liver", 127, 2, nullptr, "images/liver.inr.gz"},
   };
@@ -185,7 +191,8 @@ int main(int argc, char** argv)
                               {{"cases", "a,b,...", "the cases (ball,torus,two_balls,dumbbell,cube,skull,liver)",
                                 "ball,torus,two_balls,dumbbell,cube,skull"},
                                {"edge-length", "E", "the target edge length of the generated cases, in voxels", "1"},
-                               {"csv", "FILE", "also write the table as CSV", ""}});
+                               {"csv", "FILE", "also write the table as CSV", ""},
+                               {"meshes", "DIR", "also write each surface as DIR/<case>_<method>.off", ""}});
   try {
     if(!cl.parse(argc, argv))
       return EXIT_SUCCESS;
@@ -200,7 +207,7 @@ int main(int argc, char** argv)
         cases.back().edge = cl.get_as<double>("edge-length");
     }
     ds_bench::Table table({"case", "method", "seconds", "faces", "mean_dist", "max_dist", "small_angles", "components",
-                           "genus", "time_ratio"});
+                           "genus", "sharp_edges", "time_ratio"});
     for(const Case& c : cases) {
       std::cerr << "== " << c.name << '\n';
       const Image image = c.sdf ? ds_test::shape_image<K>(c.sdf, 64) : Image::read(ds_example::default_data(c.file));
@@ -220,8 +227,15 @@ int main(int argc, char** argv)
         const DS::Mesh_topology t = DS::mesh_topology(r.mesh);
         table.add(c.name, r.method, ds_bench::fixed(r.seconds, 3), t.faces,
                   ds_bench::fixed(e.mean / voxel, 3), ds_bench::fixed(e.max / voxel, 3), ds_bench::fixed(ds_bench::fraction_of_small_angles(r.mesh, 20), 4),
-                  t.components, t.genus, ds_bench::fixed(r.seconds / rows.front().seconds, 2));
+                  t.components, t.genus,
+                  c.name == "cube" ? ds_bench::fixed(ds_test::cube_sharp_edge_coverage(r.mesh, shape_center, cube_half_side), 3) : std::string("-"),
+                  ds_bench::fixed(r.seconds / rows.front().seconds, 2));
         std::cerr << "  " << r.method << ": " << r.seconds << " s, " << t.faces << " faces\n";
+        if(!cl.get("meshes").empty()) {
+          const std::string path = cl.get("meshes") + "/" + c.name + "_" + r.method + ".off";
+          if(!CGAL::IO::write_polygon_mesh(path, r.mesh, CGAL::parameters::stream_precision(17)))
+            throw std::runtime_error("cannot write '" + path + "'");
+        }
       }
     }
     table.print(std::cout, "Surfaces of 3D images: the intelligent flow against CGAL's Surface_mesher and Mesh_3");

@@ -6,11 +6,13 @@
 //
 //   segment_image_surface [in.inr|.inr.gz] [out.off] [--iso VALUE] [--seed x,y,z]... [--sigma S]
 //                         [--velocity V] [--lambda L] [--width W] [--edge-length E] [--shrink]
-//                         [--iterations N] [--tolerance T] [--threads N]
+//                         [--iterations N] [--tolerance T] [--sharp-angle DEG] [--semi-implicit]
+//                         [--threads N]
 //
 // Seeds are points in world units, each the center of a small ball; without seeds, one ball goes in
 // each connected region of voxels above the iso-value (automatic seeds). Default: CGAL's
-// skull_2.9.inr at iso-value 2.9.
+// skull_2.9.inr at iso-value 2.9. At the end, the edges where flat parts of the surface meet at more
+// than DEG degrees are made sharp again (recover_sharp_features(); the curvature term rounds them).
 #include "example_support.h"
 
 #include <DeformableSurface/image_field_3.h>
@@ -59,6 +61,8 @@ int main(int argc, char** argv)
      {"shrink", "", "start from a box around the image and shrink onto the surface, instead of seeds", ""},
      {"iterations", "N", "the most steps", "10000"},
      {"tolerance", "T", "stationary when the vertices move less than T target edges per step (RMS)", "0.01"},
+     {"sharp-angle", "DEG", "recover the sharp edges of more than DEG degrees at the end (0: none)", "40"},
+     {"semi-implicit", "", "integrate the curvature term implicitly (no curvature bound on the time step)", ""},
      {"threads", "N", "threads (1: sequential; 0: all cores)", "0"}});
   try {
     if(!cl.parse(argc, argv))
@@ -71,6 +75,7 @@ int main(int argc, char** argv)
                  edge = cl.get_as<double>("edge-length");
     const unsigned iterations = cl.get_as<unsigned>("iterations");
     const double tolerance = cl.get_as<double>("tolerance");
+    const double sharpness = cl.get_as<double>("sharp-angle");
     const ds_example::Thread_limit limit(cl.get_as<int>("threads"));
     if(!(edge > 0) || !(sigma > 0) || !(lambda >= 0) || !(width >= 0))
       throw std::invalid_argument("--edge-length and --sigma must be positive, --lambda and --width not negative");
@@ -114,10 +119,12 @@ int main(int argc, char** argv)
 
     const auto speed = DS::make_image_surface_speed(image, iso, velocity * voxel, sigma * voxel, width, lambda / voxel);
     DS::Progress_bar_visitor progress(std::cerr, "intelligent flow");
-    const auto np = DS::parameters::target_edge_length(h, DS::parameters::domain(domain, DS::parameters::convergence_tolerance(tolerance, CGAL::parameters::number_of_iterations(iterations))));
+    const auto np = DS::parameters::target_edge_length(h, DS::parameters::domain(domain, DS::parameters::convergence_tolerance(tolerance, CGAL::parameters::number_of_iterations(iterations))))
+                      .sharpness_angle(sharpness);
+    const auto np_semi = DS::parameters::semi_implicit(cl.has("semi-implicit"), np);
     DS::Intelligent_flow_status status;
     auto run = [&](auto tag) {
-      DS::Intelligent_flow_3<Mesh, std::decay_t<decltype(speed)>, decltype(tag)> flow(mesh, speed, np);
+      DS::Intelligent_flow_3<Mesh, std::decay_t<decltype(speed)>, decltype(tag)> flow(mesh, speed, np_semi);
       status = flow.run(std::ref(progress));
     };
     if(cl.get_as<int>("threads") == 1)
@@ -140,6 +147,7 @@ int main(int argc, char** argv)
     ds_example::summary("merges", status.merges);
     ds_example::summary("splits", status.splits);
     ds_example::summary("re_extractions", status.re_extractions);
+    ds_example::summary("sharp_edges", status.sharp_edges);
     ds_example::summary("converged", status.converged ? 1 : 0);
     ds_example::summary("time", status.time);
     ds_example::summary("seconds", seconds);

@@ -31,6 +31,9 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/tags.h>
 
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+
 #include <algorithm>
 #include <chrono>
 #include <functional>
@@ -82,7 +85,12 @@ struct Intelligent_flow_status
      `dt = min(c l / max |F|, c l^2 / max b, 1 / (2 max |dF/dn|))` (`l` the shortest edge, `b` the
      curvature weight of `F`, `c` the `cfl_number`, `dF/dn` the rate of change of `F` along the
      normal, by central differences: the bound that keeps the step from overshooting the surface
-     where `F` vanishes), or the given `time_step`; vertices stay in the `domain` box;
+     where `F` vanishes), or the given `time_step`; vertices stay in the `domain` box. With
+     `semi_implicit(true)`, the curvature term `b H n` (`H n` the cotangent Laplacian of the
+     positions over twice the mixed area) is taken at the end of the step, as in the implicit
+     fairing of Desbrun et al.: `(I - dt B L) p' = p + dt (F - b H) n`, solved by BiCGSTAB (a
+     sparse system of the vertices, diagonally preconditioned); the bound `c l^2 / max b` goes,
+     and `max |F|` is taken without the curvature term;
   3. collision detection: two vertices closer than the `collision_distance` whose normals face each
      other (their dot product below `-0.2`), or are at an angle (below `0.2`) while more than four
      edges apart on the mesh, and that approach each other (by at least a hundredth of the target
@@ -182,6 +190,12 @@ public:
         \cgalParamType{`unsigned int`}
         \cgalParamDefault{1}
       \cgalParamNEnd
+      \cgalParamNBegin{semi_implicit}
+        \cgalParamDescription{whether the curvature term is integrated implicitly (needs a speed with
+          `terms()`, whose `curvature_weight` is not negative)}
+        \cgalParamType{`bool`}
+        \cgalParamDefault{`false`}
+      \cgalParamNEnd
       \cgalParamNBegin{sharpness_angle}
         \cgalParamDescription{the sharp edges recovered at the end of `run()`: where flat parts of the
           surface meet with normals at least this angle apart, in degrees (between 10 and 150; 0:
@@ -233,6 +247,9 @@ public:
     max_iterations_ = std::size_t(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 10000u));
     topology_ = bool(choose_parameter(get_parameter(np, internal_np::topology_changes), true));
     smoothing_ = unsigned(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_relaxation_steps), 1u));
+    semi_implicit_ = bool(choose_parameter(get_parameter(np, internal_np::semi_implicit), false));
+    if(semi_implicit_ && !internal::Has_speed_terms<SpeedFunction, Front>::value)
+      internal::throw_invalid_argument(where_, "parameter 'semi_implicit' needs a speed with terms() (its curvature weight)");
     sharpness_ = double(choose_parameter(get_parameter(np, CGAL::internal_np::sharpness_angle), 40.0));
     if(!(sharpness_ == 0 || (sharpness_ >= 10 && sharpness_ <= 150)))
       internal::throw_invalid_argument(where_, "parameter 'sharpness_angle' must be 0 or between 10 and 150 degrees");
@@ -256,8 +273,10 @@ public:
   /*!
     One step of the flow (see the class description); `false` when the surface is stationary or
     vanished.
-    \throws std::runtime_error when the speed is not finite at a vertex (the mesh is left as it was
-    before the step).
+    \throws std::runtime_error when the speed is not finite at a vertex, a vertex would move by more
+    than two target edge lengths (a given `time_step` far above the stable one), or, in a
+    semi-implicit step, a curvature weight is negative or the solver does not converge (the mesh is
+    left as it was before the step).
   */
   bool step()
   {
@@ -267,13 +286,26 @@ public:
     }
     evaluate();
     const double dt = time_step();
+    std::vector<Point_3> next = semi_implicit_ ? semi_implicit_positions(dt) : std::vector<Point_3>();
+    if(!semi_implicit_) {
+      next.resize(verts_.size());
+      for(std::size_t i = 0; i < verts_.size(); ++i)
+        next[i] = get(vpm_, verts_[i]) + dt * speed_value_[i] * normal_[i];
+    }
     double sum2 = 0, max_move = 0;
     for(std::size_t i = 0; i < verts_.size(); ++i) {
-      const double d = dt * speed_value_[i];
+      next[i] = clamped(next[i]);
+      const double d = internal::vector_length(next[i] - get(vpm_, verts_[i]));
       sum2 += d * d;
-      put(vpm_, verts_[i], clamped(get(vpm_, verts_[i]) + d * normal_[i]));
-      max_move = (std::max)(max_move, std::abs(d));
+      max_move = (std::max)(max_move, d);
     }
+    // a stable step moves a vertex by a fraction of an edge; a given time step far above the
+    // stable one makes the surface blow up
+    if(max_move > 2 * h_)
+      throw std::runtime_error(std::string(where_) + ": a vertex would move by more than two target edge lengths in one "
+                               "step: the time step is too large for a stable step (the mesh is left as it was)");
+    for(std::size_t i = 0; i < verts_.size(); ++i)
+      put(vpm_, verts_[i], next[i]);
     moved_since_relax_ += max_move;
     time_ += dt;
     last_dt_ = dt;
@@ -399,6 +431,9 @@ private:
     normal_.resize(n);
     speed_value_.resize(n);
     curvature_weight_.resize(n);
+    signed_weight_.assign(n, 0);
+    area_.resize(n);
+    mean_curvature_.resize(n);
     stiffness_.resize(n);
     internal::parallel_for<ConcurrencyTag>(n, [&](std::size_t i) {
       bool boundary = false;
@@ -419,8 +454,11 @@ private:
         b.position = q.position - e * c.normal;
         stiffness_[i] = std::abs(CGAL::to_double(speed_(a)) - CGAL::to_double(speed_(b))) / (2 * e);
       }
+      area_[i] = c.area;
+      mean_curvature_[i] = c.mean_curvature;
       if constexpr(internal::Has_speed_terms<SpeedFunction, Front>::value) {
-        curvature_weight_[i] = std::abs(double(speed_.terms(q).curvature_weight));
+        signed_weight_[i] = double(speed_.terms(q).curvature_weight);
+        curvature_weight_[i] = std::abs(signed_weight_[i]);
       } else {
         // the curvature weight by a difference quotient, for the stable time step
         Front r = q;
@@ -429,6 +467,14 @@ private:
         curvature_weight_[i] = std::abs(CGAL::to_double(speed_(r)) - speed_value_[i]) / e;
       }
     }, 256);
+    for(std::size_t i = 0; i < n; ++i)
+      if(semi_implicit_ && signed_weight_[i] < 0) {
+        std::ostringstream os;
+        os.precision(17);
+        os << where_ << ": a semi-implicit step needs a curvature weight that is not negative; it is "
+           << signed_weight_[i] << " at the vertex (" << get(vpm_, verts_[i]) << ")";
+        throw std::runtime_error(os.str());
+      }
     for(std::size_t i = 0; i < n; ++i)
       if(!std::isfinite(speed_value_[i]) || !std::isfinite(curvature_weight_[i]) || !std::isfinite(stiffness_[i])) {
         std::ostringstream os;
@@ -448,8 +494,11 @@ private:
     l = (std::max)(l, 1e-3 * h_);
     double max_f = 0, max_b = 0, max_k = 0;
     for(std::size_t i = 0; i < speed_value_.size(); ++i) {
-      max_f = (std::max)(max_f, std::abs(speed_value_[i]));
-      max_b = (std::max)(max_b, curvature_weight_[i]);
+      // the semi-implicit step takes the curvature term out of the explicit part
+      const double f = semi_implicit_ ? speed_value_[i] - signed_weight_[i] * mean_curvature_[i] : speed_value_[i];
+      max_f = (std::max)(max_f, std::abs(f));
+      if(!semi_implicit_)
+        max_b = (std::max)(max_b, curvature_weight_[i]);
       max_k = (std::max)(max_k, stiffness_[i]);
     }
     if(reference_speed_ == 0)
@@ -464,6 +513,68 @@ private:
     if(max_k > 0)
       dt = (std::min)(dt, 0.5 / max_k);
     return dt;
+  }
+
+  // The positions after a semi-implicit step: (I - dt B L) p' = p + dt (F - b H) n, where
+  // (L p)_i = sum_j w_ij (p_j - p_i) / (2 A_i) is the mean curvature normal (cotangent weights w,
+  // mixed areas A) and B the curvature weights.
+  std::vector<Point_3> semi_implicit_positions(double dt)
+  {
+    const std::size_t n = verts_.size();
+    auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm_);
+    for(std::size_t i = 0; i < n; ++i)
+      put(index, verts_[i], i);
+    std::vector<Eigen::Triplet<double> > entries;
+    entries.reserve(7 * n);
+    std::vector<double> diagonal(n, 1.0);
+    for(std::size_t i = 0; i < n; ++i) {
+      if(!(area_[i] > 0) || signed_weight_[i] == 0)
+        continue;
+      const double scale = dt * signed_weight_[i] / (2 * area_[i]);
+      for(auto h : CGAL::halfedges_around_target(halfedge(verts_[i], tm_), tm_)) {
+        // the edge (source(h), v): cotangents of the angles opposite to it in its two faces
+        double w = 0;
+        for(auto g : {h, opposite(h, tm_)}) {
+          if(is_border(g, tm_))
+            continue;
+          const auto& a = get(vpm_, source(g, tm_));
+          const auto& b = get(vpm_, target(g, tm_));
+          const auto& c = get(vpm_, target(next(g, tm_), tm_));
+          w += 0.5 * internal::cotangent(Vector_3(a - c), Vector_3(b - c));
+        }
+        const std::size_t j = get(index, source(h, tm_));
+        entries.emplace_back(int(i), int(j), -scale * w);
+        diagonal[i] += scale * w;
+      }
+    }
+    for(std::size_t i = 0; i < n; ++i)
+      entries.emplace_back(int(i), int(i), diagonal[i]);
+    const Eigen::Index size = static_cast<Eigen::Index>(n);
+    Eigen::SparseMatrix<double> a(size, size);
+    a.setFromTriplets(entries.begin(), entries.end());
+    Eigen::MatrixXd rhs(size, 3), guess(size, 3);
+    for(std::size_t i = 0; i < n; ++i) {
+      const Point_3& p = get(vpm_, verts_[i]);
+      const double f = dt * (speed_value_[i] - signed_weight_[i] * mean_curvature_[i]);
+      const Point_3 q = p + f * normal_[i];
+      const Point_3 r = p + dt * speed_value_[i] * normal_[i]; // the explicit step, as a first guess
+      for(int k = 0; k < 3; ++k) {
+        rhs(int(i), k) = CGAL::to_double(q[k]);
+        guess(int(i), k) = CGAL::to_double(r[k]);
+      }
+    }
+    Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::DiagonalPreconditioner<double> > solver;
+    solver.setTolerance(1e-10);
+    solver.compute(a);
+    Eigen::MatrixXd x(size, 3);
+    for(int k = 0; k < 3; ++k)
+      x.col(k) = solver.solveWithGuess(rhs.col(k), guess.col(k));
+    if(solver.info() != Eigen::Success || !x.allFinite())
+      throw std::runtime_error(std::string(where_) + ": the semi-implicit step did not converge (take a smaller time step)");
+    std::vector<Point_3> out(n);
+    for(std::size_t i = 0; i < n; ++i)
+      out[i] = Point_3(x(int(i), 0), x(int(i), 1), x(int(i), 2));
+    return out;
   }
 
   // Pairs of vertices closer than the collision distance that belong to two sheets: their normals
@@ -642,13 +753,13 @@ private:
   SpeedFunction speed_;
   double h_ = 1, delta_ = 1.5, cfl_ = 0.25, fixed_dt_ = 0, tolerance_ = 1e-3, sharpness_ = 40;
   std::size_t max_iterations_ = 10000;
-  bool topology_ = true;
+  bool topology_ = true, semi_implicit_ = false;
   unsigned smoothing_ = 1;
   CGAL::Bbox_3 domain_;
 
   std::vector<vertex_descriptor> verts_;
   std::vector<Vector_3> normal_;
-  std::vector<double> speed_value_, curvature_weight_, stiffness_;
+  std::vector<double> speed_value_, curvature_weight_, signed_weight_, area_, mean_curvature_, stiffness_;
   std::vector<Collision> collisions_;
   std::vector<std::size_t> partner_;
   internal::Spatial_hash_3<std::size_t> hash_;

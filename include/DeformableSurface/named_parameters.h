@@ -37,6 +37,7 @@ CGAL_DS_NAMED_PARAMETER_TAG(cfl_number_t, cfl_number)
 CGAL_DS_NAMED_PARAMETER_TAG(convergence_tolerance_t, convergence_tolerance)
 CGAL_DS_NAMED_PARAMETER_TAG(topology_changes_t, topology_changes)
 CGAL_DS_NAMED_PARAMETER_TAG(domain_t, domain)
+CGAL_DS_NAMED_PARAMETER_TAG(semi_implicit_t, semi_implicit)
 #undef CGAL_DS_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -72,6 +73,7 @@ CGAL_DS_NAMED_PARAMETER_TAG(domain_t, domain)
   | `spatial_scheme(s)`, `narrow_band_width(w)` | the upwind scheme of a level set and the half width of its narrow band, in cells | `Level_set_2`, `Level_set_3` |
   | `cfl_number(c)`, `convergence_tolerance(t)` | the fraction of the stable time step taken; the front change (RMS, in cells per step) under which a level set is stationary | `Level_set_2`, `Level_set_3`, `Intelligent_flow_3` |
   | `topology_changes(b)`, `domain(box)` | whether colliding fronts merge and thin parts split; the box that a front cannot leave | `Intelligent_flow_3` |
+  | `semi_implicit(b)` | whether the curvature term is integrated implicitly (backward Euler), which lifts its time-step bound | `Intelligent_flow_3` |
 */
 namespace parameters {
 
@@ -123,6 +125,7 @@ CGAL_DS_NAMED_PARAMETER(cfl_number_t, cfl_number)
 CGAL_DS_NAMED_PARAMETER(convergence_tolerance_t, convergence_tolerance)
 CGAL_DS_NAMED_PARAMETER(topology_changes_t, topology_changes)
 CGAL_DS_NAMED_PARAMETER(domain_t, domain)
+CGAL_DS_NAMED_PARAMETER(semi_implicit_t, semi_implicit)
 /// \endcond
 
 } // namespace parameters

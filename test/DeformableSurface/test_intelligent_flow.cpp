@@ -66,11 +66,13 @@ struct Flow_result
   double mean_distance = 0, max_distance = 0; // of the vertices to the true surface
 };
 
-Flow_result flow_on_image(Mesh& m, const Image& image, const ds_test::Sdf& sdf, double sharpness_angle = 40)
+Flow_result flow_on_image(Mesh& m, const Image& image, const ds_test::Sdf& sdf, double sharpness_angle = 40,
+                          bool semi_implicit = false)
 {
   Checking_visitor check(&m);
   DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
-    m, image_speed(image), DSP::target_edge_length(1.0, DSP::domain(image.bbox())).sharpness_angle(sharpness_angle));
+    m, image_speed(image),
+    DSP::target_edge_length(1.0, DSP::domain(image.bbox(), DSP::semi_implicit(semi_implicit))).sharpness_angle(sharpness_angle));
   Flow_result r;
   r.status = flow.run(check);
   r.bad_steps = check.bad;
@@ -95,6 +97,62 @@ TEST_CASE("a seed in a ball image converges to the ball's radius", "[intelligent
   Mesh m;
   DS::add_seed_sphere(m, P3(c, c, c), 3, 1);
   const Flow_result f = flow_on_image(m, ds_test::shape_image<K>(sdf, 32), sdf);
+  CHECK(f.status.converged);
+  INFO(f.first_bad);
+  CHECK(f.bad_steps == 0);
+  CHECK(f.max_distance < 0.5);
+  CHECK(f.mean_distance < 0.15);
+  CHECK(f.topology.components == 1);
+  CHECK(f.topology.genus == 0);
+}
+
+TEST_CASE("the semi-implicit step: mean-curvature flow of a sphere at 20 times the explicit time step", "[intelligent_flow]")
+{
+  // F = H shrinks a sphere as r^2 = r0^2 - 2t; the explicit bound is c l^2 / b, about 0.1 here
+  const double r0 = 10, dt = 2;
+  auto params = [&](bool semi) {
+    return DSP::semi_implicit(semi, DSP::time_step(dt, DSP::topology_changes(false, CGAL::parameters::number_of_iterations(10u))));
+  };
+  Mesh m;
+  DS::add_seed_sphere(m, P3(0, 0, 0), r0, 1);
+  DS::Intelligent_flow_3<Mesh, DS::Curvature_speed> flow(m, DS::Curvature_speed(1), params(true));
+  const DS::Intelligent_flow_status s = flow.run();
+  CHECK(s.steps == 10);
+  CHECK(s.time == Approx(20));
+  const double expected = std::sqrt(r0 * r0 - 2 * s.time);
+  double low = 1e9, high = 0;
+  for(auto v : m.vertices()) {
+    const double r = std::sqrt(CGAL::to_double((m.point(v) - CGAL::ORIGIN).squared_length()));
+    low = (std::min)(low, r);
+    high = (std::max)(high, r);
+  }
+  CHECK(low == Approx(expected).epsilon(0.02)); // backward Euler: first order in dt
+  CHECK(high - low < 0.01);                     // and stays round
+
+  // the explicit step at that time step blows up (the noise grows tenfold per step): the run stops
+  // with an error before a vertex jumps, and the mesh is valid
+  Mesh e;
+  DS::add_seed_sphere(e, P3(0, 0, 0), r0, 1);
+  DS::Intelligent_flow_3<Mesh, DS::Curvature_speed> explicit_flow(e, DS::Curvature_speed(1), params(false));
+  CHECK_THROWS_WITH(explicit_flow.run(), Catch::Contains("time step is too large"));
+  CHECK(CGAL::is_valid_polygon_mesh(e));
+  for(auto v : e.vertices())
+    CHECK(std::sqrt(CGAL::to_double((e.point(v) - CGAL::ORIGIN).squared_length())) < 2 * r0);
+
+  // a negative curvature weight (backward diffusion) has no semi-implicit step
+  Mesh n;
+  DS::add_seed_sphere(n, P3(0, 0, 0), r0, 1);
+  DS::Intelligent_flow_3<Mesh, DS::Curvature_speed> backward(n, DS::Curvature_speed(-1), params(true));
+  CHECK_THROWS_WITH(backward.step(), Catch::Contains("not negative"));
+}
+
+TEST_CASE("the semi-implicit step on an image: a seed in a ball converges to its radius", "[intelligent_flow]")
+{
+  const double r = 9, c = 15.3;
+  const auto sdf = ds_test::ball_sdf(c, c, c, r);
+  Mesh m;
+  DS::add_seed_sphere(m, P3(c, c, c), 3, 1);
+  const Flow_result f = flow_on_image(m, ds_test::shape_image<K>(sdf, 32), sdf, 40, true);
   CHECK(f.status.converged);
   INFO(f.first_bad);
   CHECK(f.bad_steps == 0);
@@ -212,6 +270,11 @@ TEST_CASE("the intelligent flow gives clear errors on bad input and leaves the m
                     Catch::Contains("target_edge_length"));
   CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(seed, image_speed(image), CGAL::parameters::sharpness_angle(5))),
                     Catch::Contains("sharpness_angle"));
+  {
+    auto no_terms = [](const DS::Front_point<K>& q) { return q.curvature; };
+    CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, decltype(no_terms)>(seed, no_terms, DSP::semi_implicit(true))),
+                      Catch::Contains("semi_implicit"));
+  }
   CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(seed, image_speed(image), DSP::cfl_number(2.0))),
                     Catch::Contains("cfl_number"));
   CHECK_THROWS_WITH(DS::add_seed_sphere(seed, P3(8, 8, 8), 0, 1), Catch::Contains("'r'"));
