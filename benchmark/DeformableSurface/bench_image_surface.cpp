@@ -12,9 +12,10 @@
 //   dumbbell    two balls of radius 11 joined by a neck of radius 4
 //   cube        a cube of half side 16
 //   skull       CGAL's skull_2.9.inr at iso 2.9 (64^3 voxels of 3.9 mm)
-//   liver       CGAL's liver.inr.gz at iso 127 (438 x 353 x 165 voxels), target edge 2 voxels; not in
-//               the default list: the Surface_mesher at a facet distance of 0.1 voxel had not
-//               finished after 10 minutes and 15 GB there
+//   liver       CGAL's liver.inr.gz at iso 127 (438 x 353 x 165 voxels), target edge 2 voxels, the
+//               peers' facet distance 0.5 voxel (at 0.1 voxel the Surface_mesher had not finished
+//               after 10 minutes and 15 GB: it resolves the staircase of the segmented image); not
+//               in the default list
 // The flow runs as segment_image_surface does by default (velocity 1 voxel per unit time, ramp width
 // an eighth of the intensity range, sigma 1 voxel, lambda a tenth of the range per voxel, stationary
 // under 0.01 target edge per step). Figures, per method:
@@ -75,6 +76,7 @@ struct Case
   double edge = 1; // target edge length, in voxels
   ds_test::Sdf sdf; // empty for the CGAL images
   std::string file;
+  double facet_distance = 0.1; // the peers' facet distance bound, in voxels
 };
 
 // the center of the generated shapes (off the voxel grid), and the cube's half side
@@ -92,7 +94,7 @@ std::vector<Case> all_cases()
                         ds_test::rod_sdf(c - 16, c + 16, c, c, 4)), ""},
     {"cube", 0.5, 1, ds_test::box_sdf(c, c, c, cube_half_side), ""},
     {"skull", 2.9, 1, nullptr, "images/skull_2.9.inr"},
-    {"liver", 127, 2, nullptr, "images/liver.inr.gz"},
+    {"liver", 127, 2, nullptr, "images/liver.inr.gz", 0.5},
   };
 }
 
@@ -158,7 +160,7 @@ Row run_surface_mesher(const CGAL::Image_3& cgal_image, const Image& image, cons
   Tr tr;
   C2t3 c2t3(tr);
   Surface surface(gray, GT::Sphere_3(GT::Point_3(p.x(), p.y(), p.z()), diameter * diameter), 1e-5);
-  CGAL::Surface_mesh_default_criteria_3<Tr> criteria(30., c.edge * voxel, 0.1 * voxel);
+  CGAL::Surface_mesh_default_criteria_3<Tr> criteria(30., c.edge * voxel, c.facet_distance * voxel);
   CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_tag(), 20);
   CGAL::facets_in_complex_2_to_triangle_mesh(c2t3, r.mesh);
   r.seconds = ds_bench::now_seconds() - t0;
@@ -175,7 +177,7 @@ Row run_mesh_3(const CGAL::Image_3& cgal_image, const Case& c, double voxel)
   Row r{"mesh_3", 0, Mesh()};
   const double t0 = ds_bench::now_seconds();
   Domain domain = Domain::create_gray_image_mesh_domain(cgal_image, params::iso_value = float(c.iso), params::value_outside = 0.f);
-  Criteria criteria(params::facet_angle = 30, params::facet_size = c.edge * voxel, params::facet_distance = 0.1 * voxel,
+  Criteria criteria(params::facet_angle = 30, params::facet_size = c.edge * voxel, params::facet_distance = c.facet_distance * voxel,
                     params::cell_radius_edge_ratio = 3);
   const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude());
   CGAL::facets_in_complex_3_to_triangle_mesh(c3t3, r.mesh);

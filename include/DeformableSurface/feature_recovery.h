@@ -766,26 +766,37 @@ Feature_recovery_report recover_sharp_features(TriangleMesh& tm,
       }
     return true;
   };
-  for(bool collapsed = true; collapsed;) {
-    collapsed = false;
-    std::vector<edge_descriptor> el(edges(tm).begin(), edges(tm).end());
-    for(edge_descriptor e : el) {
+  {
+    // the short edges of the lines, as pairs of vertices: a collapse removes one vertex, whose
+    // other pairs are then passed over
+    std::vector<std::pair<vertex_descriptor, vertex_descriptor> > short_edges;
+    for(edge_descriptor e : edges(tm)) {
       const halfedge_descriptor h = halfedge(e, tm);
       const vertex_descriptor a = source(h, tm), b = target(h, tm);
-      if(get(on_feature, a) != 1 || get(on_feature, b) != 1 || is_border_edge(h, tm))
+      if(get(on_feature, a) == 1 && get(on_feature, b) == 1 && !is_border_edge(h, tm) &&
+         (pos(a) - pos(b)).norm() < 0.35 * mean_edge)
+        short_edges.emplace_back(a, b);
+    }
+    auto removed = get(CGAL::dynamic_vertex_property_t<bool>(), tm);
+    for(auto v : vertices(tm))
+      put(removed, v, false);
+    for(const auto& [a, b] : short_edges) {
+      if(get(removed, a) || get(removed, b))
         continue;
+      const auto found = halfedge(a, b, tm);
+      if(!found.second || is_border_edge(found.first, tm))
+        continue;
+      const edge_descriptor e = edge(found.first, tm);
       const Vec pa = pos(a), pb = pos(b);
-      if((pa - pb).norm() >= 0.35 * mean_edge)
-        continue;
       const Vec mid = 0.5 * (pa + pb);
-      if(!CGAL::Euler::does_satisfy_link_condition(e, tm) || !faces_valid_with(a, b, mid))
+      if((pa - pb).norm() >= 0.35 * mean_edge || !CGAL::Euler::does_satisfy_link_condition(e, tm) ||
+         !faces_valid_with(a, b, mid))
         continue;
       const vertex_descriptor kept = CGAL::Euler::collapse_edge(e, tm);
+      put(removed, kept == a ? b : a, true);
       put(vpm, kept, to_point(mid));
       put(on_feature, kept, 1);
       ++report.collapsed_edges;
-      collapsed = true;
-      break; // the edge list is stale
     }
   }
   for(int round = 0; round < 3; ++round)

@@ -90,20 +90,23 @@ Flow_result flow_on_image(Mesh& m, const Image& image, const ds_test::Sdf& sdf, 
 
 } // namespace
 
-TEST_CASE("a seed in a ball image converges to the ball's radius", "[intelligent_flow]")
+TEST_CASE("a seed in a ball image converges to the ball's radius, with the explicit and the semi-implicit step", "[intelligent_flow]")
 {
   const double r = 9, c = 15.3;
   const auto sdf = ds_test::ball_sdf(c, c, c, r);
-  Mesh m;
-  DS::add_seed_sphere(m, P3(c, c, c), 3, 1);
-  const Flow_result f = flow_on_image(m, ds_test::shape_image<K>(sdf, 32), sdf);
-  CHECK(f.status.converged);
-  INFO(f.first_bad);
-  CHECK(f.bad_steps == 0);
-  CHECK(f.max_distance < 0.5);
-  CHECK(f.mean_distance < 0.15);
-  CHECK(f.topology.components == 1);
-  CHECK(f.topology.genus == 0);
+  for(const bool semi_implicit : {false, true}) {
+    INFO("semi-implicit: " << semi_implicit);
+    Mesh m;
+    DS::add_seed_sphere(m, P3(c, c, c), 3, 1);
+    const Flow_result f = flow_on_image(m, ds_test::shape_image<K>(sdf, 32), sdf, 40, semi_implicit);
+    CHECK(f.status.converged);
+    INFO(f.first_bad);
+    CHECK(f.bad_steps == 0);
+    CHECK(f.max_distance < 0.5);
+    CHECK(f.mean_distance < 0.15);
+    CHECK(f.topology.components == 1);
+    CHECK(f.topology.genus == 0);
+  }
 }
 
 TEST_CASE("the semi-implicit step: mean-curvature flow of a sphere at 20 times the explicit time step", "[intelligent_flow]")
@@ -144,22 +147,6 @@ TEST_CASE("the semi-implicit step: mean-curvature flow of a sphere at 20 times t
   DS::add_seed_sphere(n, P3(0, 0, 0), r0, 1);
   DS::Intelligent_flow_3<Mesh, DS::Curvature_speed> backward(n, DS::Curvature_speed(-1), params(true));
   CHECK_THROWS_WITH(backward.step(), Catch::Contains("not negative"));
-}
-
-TEST_CASE("the semi-implicit step on an image: a seed in a ball converges to its radius", "[intelligent_flow]")
-{
-  const double r = 9, c = 15.3;
-  const auto sdf = ds_test::ball_sdf(c, c, c, r);
-  Mesh m;
-  DS::add_seed_sphere(m, P3(c, c, c), 3, 1);
-  const Flow_result f = flow_on_image(m, ds_test::shape_image<K>(sdf, 32), sdf, 40, true);
-  CHECK(f.status.converged);
-  INFO(f.first_bad);
-  CHECK(f.bad_steps == 0);
-  CHECK(f.max_distance < 0.5);
-  CHECK(f.mean_distance < 0.15);
-  CHECK(f.topology.components == 1);
-  CHECK(f.topology.genus == 0);
 }
 
 TEST_CASE("two seeds in a dumbbell image merge into one genus-0 surface", "[intelligent_flow]")
