@@ -3,7 +3,7 @@
 // a Gray_level_image_3) and Mesh_3's gray-image domain (make_mesh_3, boundary facets), at comparable
 // face counts (the peers' facet size is the flow's target edge length), in one table.
 //
-//   bench_image_surface [--cases a,b,...] [--edge-length E] [--csv FILE] [--meshes DIR]
+//   bench_image_surface [--cases a,b,...] [--methods a,b,...] [--edge-length E] [--csv FILE] [--meshes DIR]
 //
 // Cases (generated: 64^3 images of unit voxels, anti-aliased, I = clamp(0.5 - sdf, 0, 1), iso 0.5):
 //   ball        a ball of radius 20
@@ -13,22 +13,23 @@
 //   cube        a cube of half side 16
 //   skull       CGAL's skull_2.9.inr at iso 2.9 (64^3 voxels of 3.9 mm)
 //   liver       CGAL's liver.inr.gz at iso 127 (438 x 353 x 165 voxels), target edge 2 voxels, the
-//               peers' facet distance 0.5 voxel (at 0.1 voxel the Surface_mesher had not finished
-//               after 10 minutes and 15 GB: it resolves the staircase of the segmented image); not
-//               in the default list
+//               peers' facet distance 0.5 voxel; not in the default list, and to be run with
+//               --methods mesh_3,intelligent_flow: the Surface_mesher ran out of this machine's
+//               24 GB there (at 0.1 and at 0.5 voxel: it resolves the staircase of the segmented
+//               image)
 // The flow runs as segment_image_surface does by default (velocity 1 voxel per unit time, ramp width
 // an eighth of the intensity range, sigma 1 voxel, lambda a tenth of the range per voxel, stationary
 // under 0.01 target edge per step). Figures, per method:
 //   seconds           the meshing alone (the flow: seeds, the run; the peers: the domain and the mesher)
 //   faces             triangles of the surface
 //   mean_dist, max_dist  over the vertices, in voxels: to the true surface (|sdf|) for the generated
-//                     shapes; for the CGAL images, to the Surface_mesher's surface (its vertices are
-//                     on the iso-surface, so its own row is 0)
+//                     shapes; for the CGAL images, to the first method's surface (the Surface_mesher's
+//                     by default: its vertices are on the iso-surface, so its own row is 0)
 //   small_angles      the fraction of triangles with an angle below 20 degrees
 //   components, genus of the surface (expected for the generated shapes: 1/0, 1/1, 2/0, 1/0, 1/0)
 //   sharp_edges       the cube: the fraction of the middle 80% of its 12 edges along which the mesh has
 //                     edges of dihedral angle 90 +- 10 degrees (the flow recovers them at the end)
-//   time_ratio        seconds / the Surface_mesher's seconds of the same case
+//   time_ratio        seconds / the first method's (the Surface_mesher's) seconds of the same case
 #include "../../examples/DeformableSurface/example_support.h"
 #include "../../test/DeformableSurface/test_shapes.h"
 #include "bench_support.h"
@@ -194,10 +195,18 @@ int main(int argc, char** argv)
                                 "ball,torus,two_balls,dumbbell,cube,skull"},
                                {"edge-length", "E", "the target edge length of the generated cases, in voxels", "1"},
                                {"csv", "FILE", "also write the table as CSV", ""},
-                               {"meshes", "DIR", "also write each surface as DIR/<case>_<method>.off", ""}});
+                               {"meshes", "DIR", "also write each surface as DIR/<case>_<method>.off", ""},
+                               {"methods", "a,b,...", "the methods (surface_mesher,mesh_3,intelligent_flow); the first is the reference of the distances to CGAL's images and of time_ratio",
+                                "surface_mesher,mesh_3,intelligent_flow"}});
   try {
     if(!cl.parse(argc, argv))
       return EXIT_SUCCESS;
+    const std::vector<std::string> methods = ds_bench::split(cl.get("methods"), ',');
+    for(const std::string& m : methods)
+      if(m != "surface_mesher" && m != "mesh_3" && m != "intelligent_flow")
+        throw std::invalid_argument("unknown method '" + m + "'");
+    if(methods.empty())
+      throw std::invalid_argument("no method");
     std::vector<Case> cases;
     const std::vector<Case> all = all_cases();
     for(const std::string& name : ds_bench::split(cl.get("cases"), ',')) {
@@ -216,13 +225,18 @@ int main(int argc, char** argv)
       const double voxel = (std::min)({image.spacing()[0], image.spacing()[1], image.spacing()[2]});
       const CGAL::Image_3 cgal_image = to_cgal_image(image);
       std::vector<Row> rows;
-      rows.push_back(run_surface_mesher(cgal_image, image, c, voxel));
-      rows.push_back(run_mesh_3(cgal_image, c, voxel));
-      rows.push_back(run_flow(image, c, voxel));
+      for(const std::string& method : methods) {
+        if(method == "surface_mesher")
+          rows.push_back(run_surface_mesher(cgal_image, image, c, voxel));
+        else if(method == "mesh_3")
+          rows.push_back(run_mesh_3(cgal_image, c, voxel));
+        else
+          rows.push_back(run_flow(image, c, voxel));
+      }
       for(const Row& r : rows) {
         const std::vector<Point> vertices(r.mesh.points().begin(), r.mesh.points().end());
-        // generated shapes: the true surface; CGAL's images: the Surface_mesher's surface, whose
-        // vertices lie on the iso-surface
+        // generated shapes: the true surface; CGAL's images: the first method's surface (the
+        // Surface_mesher's, whose vertices lie on the iso-surface)
         const ds_bench::Distance_stats e =
           c.sdf ? ds_bench::distance_stats(vertices, [&](const Point& p) { return std::abs(c.sdf(p.x(), p.y(), p.z())); })
                 : ds_bench::distances_to_mesh(vertices, rows.front().mesh);
