@@ -263,10 +263,12 @@ private:
      at least 15% of it, and whose normals are at least the `sharpness_angle` apart (and not nearly
      opposite: the two sides of a thin plate), are the planes of a sharp edge or a corner there.
   2. **Snapping.** A vertex within a mean edge length of the meeting point of three planes moves
-     onto it (the closest first, one per ring); a vertex within 3/10 of a mean edge length of the
-     line of two planes moves onto the line; every other vertex with planes moves onto the plane of
-     its side (its nearest plane), when within half a mean edge length of it. A line stops at a
-     corner and a plane at a line, so nothing is pushed past a corner.
+     onto it (the closest first, one per ring); a corner that no vertex could take gets a new
+     vertex, in the face nearest to it around a vertex within two edge lengths. A vertex within
+     3/10 of a mean edge length of the line of two planes moves onto the line; every other vertex
+     with planes moves onto the plane of its side (its nearest plane), when within half a mean edge
+     length of it. A line stops at a corner and a plane at a line, so nothing is pushed past a
+     corner.
   3. **Cutting.** An edge whose ends are on two sides crosses their line where it is as far from
      one plane as from the other. A crossing within a fifth of the edge from an end moves that end
      onto the line; the others are inserted on their edges, the two crossing points of each face
