@@ -88,6 +88,18 @@ Flow_result flow_on_image(Mesh& m, const Image& image, const ds_test::Sdf& sdf, 
   return r;
 }
 
+// what every image run must give: stationary, sound after every step, the expected topology, on
+// the true surface
+void check_surface(const Flow_result& f, std::size_t components, int genus)
+{
+  CHECK(f.status.converged);
+  INFO(f.first_bad);
+  CHECK(f.bad_steps == 0);
+  CHECK(f.topology.components == components);
+  CHECK(f.topology.genus == genus);
+  CHECK(f.mean_distance < 0.15);
+}
+
 } // namespace
 
 TEST_CASE("a seed in a ball image converges to the ball's radius, with the explicit and the semi-implicit step", "[intelligent_flow]")
@@ -99,13 +111,8 @@ TEST_CASE("a seed in a ball image converges to the ball's radius, with the expli
     Mesh m;
     DS::add_seed_sphere(m, P3(c, c, c), 3, 1);
     const Flow_result f = flow_on_image(m, ds_test::shape_image<K>(sdf, 32), sdf, 40, semi_implicit);
-    CHECK(f.status.converged);
-    INFO(f.first_bad);
-    CHECK(f.bad_steps == 0);
+    check_surface(f, 1, 0);
     CHECK(f.max_distance < 0.5);
-    CHECK(f.mean_distance < 0.15);
-    CHECK(f.topology.components == 1);
-    CHECK(f.topology.genus == 0);
   }
 }
 
@@ -159,13 +166,8 @@ TEST_CASE("two seeds in a dumbbell image merge into one genus-0 surface", "[inte
   DS::add_seed_sphere(m, P3(35.2, 16.1, 16.3), 3, 1);
   CHECK(DS::mesh_topology(m).components == 2);
   const Flow_result f = flow_on_image(m, ds_test::shape_image<K>(sdf, 48), sdf);
-  CHECK(f.status.converged);
+  check_surface(f, 1, 0);
   CHECK(f.status.merges >= 1);
-  INFO(f.first_bad);
-  CHECK(f.bad_steps == 0);
-  CHECK(f.topology.components == 1);
-  CHECK(f.topology.genus == 0);
-  CHECK(f.mean_distance < 0.15);
 }
 
 TEST_CASE("a box shrinking onto two separate balls splits into two surfaces", "[intelligent_flow]")
@@ -175,13 +177,8 @@ TEST_CASE("a box shrinking onto two separate balls splits into two surfaces", "[
   DS::add_seed_box(m, CGAL::Bbox_3(2, 2, 2, 39, 30, 30), 1);
   CHECK(CGAL::is_closed(m));
   const Flow_result f = flow_on_image(m, ds_test::shape_image<K>(sdf, 42), sdf);
-  CHECK(f.status.converged);
+  check_surface(f, 2, 0);
   CHECK(f.status.splits >= 1);
-  INFO(f.first_bad);
-  CHECK(f.bad_steps == 0);
-  CHECK(f.topology.components == 2);
-  CHECK(f.topology.genus == 0);
-  CHECK(f.mean_distance < 0.15);
 }
 
 TEST_CASE("a seed in a solid-torus image ends as one genus-1 surface", "[intelligent_flow]")
@@ -191,13 +188,8 @@ TEST_CASE("a seed in a solid-torus image ends as one genus-1 surface", "[intelli
   Mesh m;
   DS::add_seed_sphere(m, P3(c + 12, c, c), 2.5, 1);
   const Flow_result f = flow_on_image(m, ds_test::shape_image<K>(sdf, 48), sdf);
-  CHECK(f.status.converged);
+  check_surface(f, 1, 1);
   CHECK(f.status.merges >= 1);
-  INFO(f.first_bad);
-  CHECK(f.bad_steps == 0);
-  CHECK(f.topology.components == 1);
-  CHECK(f.topology.genus == 1);
-  CHECK(f.mean_distance < 0.15);
 }
 
 TEST_CASE("a seed in a cube image ends as a cube with sharp edges", "[intelligent_flow]")
@@ -210,12 +202,7 @@ TEST_CASE("a seed in a cube image ends as a cube with sharp edges", "[intelligen
     for(const auto& b : DS::automatic_seed_spheres(image, 0.5, std::numeric_limits<double>::infinity()))
       DS::add_seed_sphere(m, b.center(), std::sqrt(b.squared_radius()), 1);
     const Flow_result f = flow_on_image(m, image, sdf, angle);
-    CHECK(f.status.converged);
-    INFO(f.first_bad);
-    CHECK(f.bad_steps == 0);
-    CHECK(f.topology.components == 1);
-    CHECK(f.topology.genus == 0);
-    CHECK(f.mean_distance < 0.15);
+    check_surface(f, 1, 0);
     const double coverage = ds_test::cube_sharp_edge_coverage(m, c, a);
     if(angle > 0) {
       // along the middle 80% of its 12 edges, mesh edges of dihedral angle 90 +- 10 degrees
