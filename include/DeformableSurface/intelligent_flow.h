@@ -61,7 +61,7 @@ struct Intelligent_flow_status
   std::size_t re_extractions = 0;  ///< topology changes (re-extractions of the surface from its signed distance)
   double time = 0;                 ///< the evolution time reached (sum of the time steps)
   double last_time_step = 0;       ///< the time step of the last step
-  double front_change = 0;         ///< how fast the surface moves: the RMS displacement of the vertices in the last step, in target edge lengths
+  double front_change = 0;         ///< how fast the surface moves: the RMS displacement of the vertices in the last step, in target edge lengths, scaled up to the nominal time step (see `Intelligent_flow_3`)
   std::size_t sharp_edges = 0;     ///< edges on the sharp edges recovered at the end of `run()` (see `sharpness_angle`)
   double seconds = 0;              ///< wall-clock seconds of `run()`
   bool converged = false;          ///< the surface became stationary (see `convergence_tolerance`)
@@ -105,7 +105,10 @@ struct Intelligent_flow_status
      smoothing) keeps edges near the `target_edge_length` as the surface grows or shrinks.
 
   The run stops when the surface is stationary: the RMS displacement of the vertices stays under
-  `convergence_tolerance` target edge lengths per step for 10 steps. The curvature term of a speed
+  `convergence_tolerance` target edge lengths per step for 10 steps, a step's displacement scaled
+  up to the nominal time step when it was shorter (the stable step of a mesh whose shortest edge
+  is the relaxation's minimum, 0.6 target edge lengths), so that the short steps that a few short
+  edges force (as after a re-extraction) do not pass for a stationary surface. The curvature term of a speed
   rounds the sharp edges and corners of the data off (by about a voxel for an image): at the end of
   `run()`, `recover_sharp_features()` cuts the mesh along the lines where the flat parts of the
   surface meet at more than the `sharpness_angle`, and leaves the smooth parts as they are.
@@ -134,6 +137,8 @@ public:
   using Vector_3 = typename Geom_traits::Vector_3;
   /// The mesh's vertex type.
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  /// The mesh's face type.
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   /// @}
 
   /// \name Creation
@@ -166,7 +171,7 @@ public:
         \cgalParamDefault{0: the stable time step}
       \cgalParamNEnd
       \cgalParamNBegin{convergence_tolerance}
-        \cgalParamDescription{the RMS displacement per step, in target edge lengths, under which the surface is stationary}
+        \cgalParamDescription{the RMS displacement per step (scaled up to the nominal time step), in target edge lengths, under which the surface is stationary}
         \cgalParamType{`double`}
         \cgalParamDefault{`1e-3`}
       \cgalParamNEnd
@@ -293,9 +298,11 @@ public:
         next[i] = get(vpm_, verts_[i]) + dt * speed_value_[i] * normal_[i];
     }
     double sum2 = 0, max_move = 0;
+    std::vector<double> moves(verts_.size());
     for(std::size_t i = 0; i < verts_.size(); ++i) {
       next[i] = clamped(next[i]);
       const double d = internal::vector_length(next[i] - get(vpm_, verts_[i]));
+      moves[i] = d;
       sum2 += d * d;
       max_move = (std::max)(max_move, d);
     }
@@ -306,11 +313,20 @@ public:
                                "step: the time step is too large for a stable step (the mesh is left as it was)");
     for(std::size_t i = 0; i < verts_.size(); ++i)
       put(vpm_, verts_[i], next[i]);
-    moved_since_relax_ += max_move;
+    if(drift_.size() != verts_.size())
+      drift_.assign(verts_.size(), 0.0);
+    double max_drift = 0;
+    for(std::size_t i = 0; i < verts_.size(); ++i) {
+      drift_[i] += moves[i];
+      max_drift = (std::max)(max_drift, drift_[i]);
+    }
     time_ += dt;
     last_dt_ = dt;
     ++steps_;
-    front_change_ = verts_.empty() ? 0 : std::sqrt(sum2 / double(verts_.size())) / h_;
+    // scaled up to the nominal step: a step that a short edge shortens moves the
+    // vertices less, but the surface is no closer to stationary
+    const double scale = dt > 0 ? (std::max)(1.0, nominal_dt_ / dt) : 1.0;
+    front_change_ = verts_.empty() ? 0 : std::sqrt(sum2 / double(verts_.size())) / h_ * scale;
     calm_ = front_change_ <= tolerance_ ? calm_ + 1 : 0;
 
     bool changed = false;
@@ -322,8 +338,11 @@ public:
         changed = true;
       }
     }
-    if(!changed && moved_since_relax_ >= 0.2 * h_)
-      relax(smoothing_);
+    // the parts of the surface that moved by a fifth of an edge since they were last relaxed are
+    // relaxed again (with the faces around the vertices that moved by a fiftieth at least): a
+    // surface that has reached the data in most places only relaxes its moving fronts
+    if(!changed && max_drift >= 0.2 * h_)
+      relax(smoothing_, 0.02 * h_);
     if(faces(tm_).empty())
       vanished_ = true;
     converged_ = !vanished_ && calm_ >= stationary_steps;
@@ -484,14 +503,19 @@ private:
       }
   }
 
-  double time_step()
+  double shortest_edge() const
   {
-    if(fixed_dt_ > 0)
-      return fixed_dt_;
     double l = inf();
     for(auto e : edges(tm_))
       l = (std::min)(l, edge_length(halfedge(e, tm_)));
-    l = (std::max)(l, 1e-3 * h_);
+    return l;
+  }
+
+  double time_step()
+  {
+    if(fixed_dt_ > 0)
+      return nominal_dt_ = fixed_dt_;
+    const double l = (std::max)(shortest_edge(), 1e-3 * h_);
     double max_f = 0, max_b = 0, max_k = 0;
     for(std::size_t i = 0; i < speed_value_.size(); ++i) {
       // the semi-implicit step takes the curvature term out of the explicit part
@@ -505,14 +529,20 @@ private:
       reference_speed_ = max_f > 0 ? max_f : 1;
     // never longer than the first step's move of cfl * h at the first speed, so that a surface
     // whose speed vanishes everywhere does not take an unbounded step
-    double dt = cfl_ * h_ / reference_speed_;
-    if(max_f > 0)
-      dt = (std::min)(dt, cfl_ * l / max_f);
-    if(max_b > 0)
-      dt = (std::min)(dt, cfl_ * l * l / max_b);
-    if(max_k > 0)
-      dt = (std::min)(dt, 0.5 / max_k);
-    return dt;
+    // the bound for an edge length l, and the nominal step: the bound for the shortest edge that
+    // the relaxation keeps
+    auto bound = [&](double length) {
+      double t = cfl_ * h_ / reference_speed_;
+      if(max_f > 0)
+        t = (std::min)(t, cfl_ * length / max_f);
+      if(max_b > 0)
+        t = (std::min)(t, cfl_ * length * length / max_b);
+      if(max_k > 0)
+        t = (std::min)(t, 0.5 / max_k);
+      return t;
+    };
+    nominal_dt_ = bound(0.6 * h_);
+    return bound(l);
   }
 
   // The positions after a semi-implicit step: (I - dt B L) p' = p + dt (F - b H) n, where
@@ -700,18 +730,57 @@ private:
     splits_ += splits > 0 ? 1 : 0;
     ++re_extractions_;
     calm_ = 0;
-    relax(3);
+    // a marching-cubes surface has many edges far shorter than the target (vertices near a grid
+    // point); one relaxation leaves many of them, whose collapses would stretch a neighbour's edge
+    // too long until the smoothing has evened the spacing, and a short edge shortens the time step
+    // (the rounds stop when the shortest edge shortens it by half at most)
+    for(int round = 0; round < 6; ++round)
+      if(relax(3).collapses == 0 || shortest_edge() >= 0.45 * h_)
+        break;
   }
 
   // Relaxes the whole mesh. A split vertex goes on the curve through the edge's ends that the
   // ends' normals define (the midpoint moved by (n_b - n_a) . (b - a) / 8 along the mean normal,
   // the sagitta on a sphere), so that the splits of a growing surface do not flatten it.
-  void relax(unsigned smoothing)
+  //
+  // With a positive `threshold`, only the faces around the vertices that moved by `threshold`
+  // since they were last relaxed (their drift) and the faces of the edges shorter than the
+  // relaxation's minimum are relaxed; with 0, the whole mesh.
+  Relaxation_report relax(unsigned smoothing, double threshold = 0)
   {
     if(faces(tm_).empty())
-      return;
+      return Relaxation_report();
+    // the drift of the vertices outside the region, through the changes of the relaxation
+    auto drift = get(CGAL::dynamic_vertex_property_t<double>(), tm_);
+    auto in_region = get(CGAL::dynamic_vertex_property_t<bool>(), tm_);
+    std::vector<face_descriptor> region;
+    std::vector<vertex_descriptor> vs;
+    const bool partial = threshold > 0 && drift_.size() == verts_.size();
+    if(partial) {
+      for(std::size_t i = 0; i < verts_.size(); ++i)
+        put(drift, verts_[i], drift_[i]);
+      for(auto f : faces(tm_)) {
+        // the faces around the vertices that moved, and the faces of the short edges (which
+        // shorten the time step of the whole surface), wherever they are
+        bool moved = false;
+        for(auto g : CGAL::halfedges_around_face(halfedge(f, tm_), tm_))
+          moved = moved || get(drift, target(g, tm_)) >= threshold || edge_length(g) < 0.6 * h_;
+        if(!moved)
+          continue;
+        region.push_back(f);
+        for(auto v : CGAL::vertices_around_face(halfedge(f, tm_), tm_))
+          if(!get(in_region, v)) {
+            put(in_region, v, true);
+            vs.push_back(v);
+          }
+      }
+      for(vertex_descriptor v : vs)
+        put(drift, v, 0.0);
+    } else {
+      region.assign(faces(tm_).begin(), faces(tm_).end());
+      vs.assign(vertices(tm_).begin(), vertices(tm_).end());
+    }
     auto normals = get(CGAL::dynamic_vertex_property_t<Vector_3>(), tm_);
-    std::vector<vertex_descriptor> vs(vertices(tm_).begin(), vertices(tm_).end());
     std::vector<Vector_3> ns(vs.size());
     internal::parallel_for<ConcurrencyTag>(vs.size(), [&](std::size_t i) {
       bool boundary = false;
@@ -728,12 +797,19 @@ private:
       put(vpm_, v, get(vpm_, v) + bulge * n);
       put(normals, v, n);
     };
-    relax_mesh_region(tm_, faces(tm_),
+    const Relaxation_report report =
+      relax_mesh_region(tm_, region,
                       parameters::maximum_edge_length(4.0 / 3.0 * h_,
                       parameters::minimum_edge_length(0.6 * h_,
+                      parameters::maximum_length_after_collapse(2.0 * h_,
                       parameters::edge_split_visitor(std::ref(on_split),
-                      CGAL::parameters::number_of_relaxation_steps(smoothing)))));
-    moved_since_relax_ = 0;
+                      CGAL::parameters::number_of_relaxation_steps(smoothing))))));
+    verts_.assign(vertices(tm_).begin(), vertices(tm_).end());
+    drift_.assign(verts_.size(), 0.0);
+    if(partial)
+      for(std::size_t i = 0; i < verts_.size(); ++i)
+        drift_[i] = get(drift, verts_[i]);
+    return report;
   }
 
   Step_report step_report(std::size_t first, const char* phase) const
@@ -758,12 +834,13 @@ private:
   CGAL::Bbox_3 domain_;
 
   std::vector<vertex_descriptor> verts_;
+  std::vector<double> drift_; // how far each vertex of verts_ moved since it was last relaxed
   std::vector<Vector_3> normal_;
   std::vector<double> speed_value_, curvature_weight_, signed_weight_, area_, mean_curvature_, stiffness_;
   std::vector<Collision> collisions_;
   std::vector<std::size_t> partner_;
   internal::Spatial_hash_3<std::size_t> hash_;
-  double time_ = 0, last_dt_ = 0, front_change_ = 0, reference_speed_ = 0, moved_since_relax_ = 0;
+  double time_ = 0, last_dt_ = 0, nominal_dt_ = 0, front_change_ = 0, reference_speed_ = 0;
   std::size_t steps_ = 0, calm_ = 0, merges_ = 0, splits_ = 0, re_extractions_ = 0, sharp_edges_ = 0;
   bool converged_ = false, vanished_ = false;
 };

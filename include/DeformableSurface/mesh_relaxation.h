@@ -62,10 +62,12 @@ double length_of(const Vector& v)
   1. every edge of the region longer than `maximum_edge_length` is split at its midpoint (the
      halves are split again until short enough), with the faces on both sides;
   2. every edge shorter than `minimum_edge_length` is collapsed when the link condition holds,
-     no face folds over, no new edge gets longer than `maximum_edge_length`, and at most one of its
-     vertices is constrained or on the border (the surviving vertex takes that one's position,
-     else the midpoint; the edge is left when the vertex that `CGAL::Euler::collapse_edge()` would
-     remove is constrained);
+     no face folds over, no new edge gets longer than `maximum_length_after_collapse`, and at most
+     one of its vertices is constrained or on the border (the surviving vertex takes that one's
+     position, else the midpoint; the edge is left when the vertex that
+     `CGAL::Euler::collapse_edge()` would remove is constrained); the edges that a collapse made
+     longer than `maximum_edge_length` are then split as in 1 (their halves are longer than
+     `minimum_edge_length`: a collapse and a split never undo each other);
   3. every interior edge is flipped when that lowers `sum (valence - target)^2` over its four
      vertices (target 6 inside, 4 on the border) and folds no face (up to three rounds over the
      region's edges, in the order of the edges);
@@ -92,6 +94,15 @@ double length_of(const Vector& v)
       \cgalParamType{`double`}
       \cgalParamDefault{no collapse}
       \cgalParamExtra{must be below half of `maximum_edge_length`, so that a collapse cannot undo a split}
+    \cgalParamNEnd
+    \cgalParamNBegin{maximum_length_after_collapse}
+      \cgalParamDescription{the longest edge that a collapse may make; the edges longer than
+        `maximum_edge_length` that collapses made are split after the collapses (a value above
+        `maximum_edge_length` lets a short edge among edges near the maximum go, as on a
+        marching-cubes surface)}
+      \cgalParamType{`double`}
+      \cgalParamDefault{`maximum_edge_length`}
+      \cgalParamExtra{must not be below `maximum_edge_length`}
     \cgalParamNEnd
     \cgalParamNBegin{do_flip}
       \cgalParamDescription{whether to flip edges for valence}
@@ -145,6 +156,7 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
   const double inf = std::numeric_limits<double>::infinity();
   const double max_len = choose_parameter(get_parameter(np, internal_np::maximum_edge_length), inf);
   const double min_len = choose_parameter(get_parameter(np, internal_np::minimum_edge_length), 0.0);
+  const double collapse_len = choose_parameter(get_parameter(np, internal_np::maximum_length_after_collapse), max_len);
   const bool do_flip = choose_parameter(get_parameter(np, CGAL::internal_np::do_flip), true);
   const unsigned smoothing = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_relaxation_steps), 0u);
   if(!(max_len > 0))
@@ -152,6 +164,8 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
   internal::check_non_negative(min_len, where, "minimum_edge_length");
   if(!(min_len < 0.5 * max_len))
     internal::throw_invalid_argument(where, "parameter 'minimum_edge_length' must be below half of 'maximum_edge_length'");
+  if(!(collapse_len >= max_len))
+    internal::throw_invalid_argument(where, "parameter 'maximum_length_after_collapse' must not be below 'maximum_edge_length'");
   // the region and the faces next to it must be triangles (checking the whole mesh would cost
   // more than relaxing a small region of a large one)
   auto is_triangle = [&](halfedge_descriptor g) { return next(next(next(g, tm), tm), tm) == g; };
@@ -174,10 +188,13 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
   auto in_region = get(CGAL::dynamic_face_property_t<bool>(), tm);
   auto gone = get(CGAL::dynamic_face_property_t<bool>(), tm);
   std::vector<face_descriptor> region_faces(std::begin(face_range), std::end(face_range));
+  std::sort(region_faces.begin(), region_faces.end());
+  region_faces.erase(std::unique(region_faces.begin(), region_faces.end()), region_faces.end());
   for(face_descriptor f : region_faces)
     put(in_region, f, true);
   auto region_edges = [&]() {
     std::vector<edge_descriptor> es;
+    es.reserve(3 * region_faces.size());
     for(face_descriptor f : region_faces)
       if(!get(gone, f))
         for(halfedge_descriptor g : CGAL::halfedges_around_face(halfedge(f, tm), tm))
@@ -193,7 +210,7 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
   // 1. splits, longest edge first: a new edge (a median) is never longer than the longest edge of
   // its face, so the longest length only decreases and the splits end (splitting in any order can
   // chase a diagonal forever)
-  if(max_len < inf) {
+  auto split_long_edges = [&](const std::vector<edge_descriptor>& initial) {
     using Item = std::pair<double, edge_descriptor>;
     auto shorter = [](const Item& x, const Item& y) { return x.first < y.first; };
     std::priority_queue<Item, std::vector<Item>, decltype(shorter)> queue(shorter);
@@ -202,7 +219,6 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
       if(l > max_len)
         queue.emplace(l, e);
     };
-    const std::vector<edge_descriptor> initial = region_edges();
     for(edge_descriptor e : initial)
       push(e);
     // a bound that only degenerate faces reach (coincident vertices make a median as long as the
@@ -233,7 +249,9 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
       push(half1);
       push(half2);
     }
-  }
+  };
+  if(max_len < inf)
+    split_long_edges(region_edges());
 
   // 2. collapses
   if(min_len > 0) {
@@ -244,6 +262,10 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
       if(len(halfedge(e, tm)) < min_len)
         candidates.push_back(e);
     auto removed = get(CGAL::dynamic_edge_property_t<bool>(), tm);
+    // a collapse may make an edge longer than max_len (up to collapse_len): such edges are split
+    // after the collapses (their halves are longer than min_len, so that they do not collapse again)
+    std::vector<vertex_descriptor> stretched;
+    auto removed_vertex = get(CGAL::dynamic_vertex_property_t<bool>(), tm);
     for(edge_descriptor e : candidates) {
       if(get(removed, e))
         continue;
@@ -269,7 +291,7 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
           const Point& qq = get(vpm, q);
           const Vector before = face_normal(pp, get(vpm, moving), qq);
           const Vector after = face_normal(pp, target_point, qq);
-          if(CGAL::to_double(before * after) <= 0 || internal::length_of(Vector(pp, target_point)) > max_len)
+          if(CGAL::to_double(before * after) <= 0 || internal::length_of(Vector(pp, target_point)) > collapse_len)
             ok = false;
         }
       }
@@ -282,9 +304,20 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
           put(removed, edge(prev(g, tm), tm), true);
           put(gone, face(g, tm), true);
         }
+      put(removed_vertex, a, true);
       const vertex_descriptor kept = CGAL::Euler::collapse_edge(e, tm);
       put(vpm, kept, target_point);
       ++report.collapses;
+      stretched.push_back(kept);
+    }
+    if(collapse_len > max_len && collapse_len < inf) {
+      std::vector<edge_descriptor> long_edges;
+      for(vertex_descriptor v : stretched)
+        if(!get(removed_vertex, v))
+          for(halfedge_descriptor g : CGAL::halfedges_around_target(halfedge(v, tm), tm))
+            if(len(g) > max_len)
+              long_edges.push_back(edge(g, tm));
+      split_long_edges(long_edges);
     }
   }
 
@@ -351,15 +384,17 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
   }
 
   // 4. tangential smoothing
-  for(unsigned step = 0; step < smoothing; ++step) {
-    std::vector<std::pair<vertex_descriptor, Point> > moves;
-    std::vector<vertex_descriptor> region_vertices;
+  std::vector<vertex_descriptor> region_vertices;
+  if(smoothing > 0) {
     for(face_descriptor f : region_faces)
       if(!get(gone, f))
         for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm), tm))
           region_vertices.push_back(v);
     std::sort(region_vertices.begin(), region_vertices.end());
     region_vertices.erase(std::unique(region_vertices.begin(), region_vertices.end()), region_vertices.end());
+  }
+  for(unsigned step = 0; step < smoothing; ++step) {
+    std::vector<std::pair<vertex_descriptor, Point> > moves;
     for(vertex_descriptor v : region_vertices) {
       if(is_fixed(v) || CGAL::is_border(v, tm) || halfedge(v, tm) == GT::null_halfedge())
         continue;

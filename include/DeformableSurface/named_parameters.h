@@ -38,6 +38,7 @@ CGAL_DS_NAMED_PARAMETER_TAG(convergence_tolerance_t, convergence_tolerance)
 CGAL_DS_NAMED_PARAMETER_TAG(topology_changes_t, topology_changes)
 CGAL_DS_NAMED_PARAMETER_TAG(domain_t, domain)
 CGAL_DS_NAMED_PARAMETER_TAG(semi_implicit_t, semi_implicit)
+CGAL_DS_NAMED_PARAMETER_TAG(maximum_length_after_collapse_t, maximum_length_after_collapse)
 #undef CGAL_DS_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -65,6 +66,7 @@ CGAL_DS_NAMED_PARAMETER_TAG(semi_implicit_t, semi_implicit)
   | `variance_threshold(t)` | the fitting-error variance above which a face is refined | `refine_by_fitting_error()` |
   | `global_fraction(f)` | in automatic mode, the fraction of faces above the threshold from which a level is global | `refine_by_fitting_error()` |
   | `maximum_edge_length(l)`, `minimum_edge_length(l)` | edges longer are split, shorter collapsed | `relax_mesh_region()` |
+  | `maximum_length_after_collapse(l)` | the longest edge that a collapse may make (the longer than `maximum_edge_length` are split after the collapses) | `relax_mesh_region()` |
   | `edge_split_visitor(v)` | called as `v(new_vertex, a, b)` for every edge `(a, b)` split, to interpolate vertex properties | the refinements of `subdivision.h` and `adaptive_refinement.h`, `relax_mesh_region()` |
   | `velocity(v)`, `time_step(dt)`, `speed_function(F)` | the speed of a growing front and its explicit time step | `Tangential_flow_reconstruction_3`, `Intelligent_flow_3` (`time_step`) |
   | `target_edge_length(l)`, `collision_distance(d)`, `visited_distance(d)` | the resolution of a reconstruction, how close fronts meet, how close a point is flowed over | `Tangential_flow_reconstruction_3`, `Intelligent_flow_3` (the first two) |
@@ -126,6 +128,7 @@ CGAL_DS_NAMED_PARAMETER(convergence_tolerance_t, convergence_tolerance)
 CGAL_DS_NAMED_PARAMETER(topology_changes_t, topology_changes)
 CGAL_DS_NAMED_PARAMETER(domain_t, domain)
 CGAL_DS_NAMED_PARAMETER(semi_implicit_t, semi_implicit)
+CGAL_DS_NAMED_PARAMETER(maximum_length_after_collapse_t, maximum_length_after_collapse)
 /// \endcond
 
 } // namespace parameters

@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <set>
 #include <vector>
@@ -112,6 +113,42 @@ TEST_CASE("short edges are collapsed without folds, constrained vertices stay", 
   CHECK(m.number_of_faces() < faces_before);
   CHECK(all_normals_up(m));
   CHECK(m.point(pinned) == pinned_at);
+}
+
+TEST_CASE("a short edge among edges near the maximum collapses when a collapse may stretch them", "[mesh_relaxation]")
+{
+  // a strip whose interior edge ab (0.3 long) has neighbours p and q 1.4 away on its line: the
+  // midpoint is 1.55 from them, above the maximum of 1.42
+  auto strip = []() {
+    Mesh m;
+    const auto a = m.add_vertex(P(0, 0, 0)), b = m.add_vertex(P(0.3, 0, 0)), p = m.add_vertex(P(-1.4, 0, 0)),
+               q = m.add_vertex(P(1.7, 0, 0)), t1 = m.add_vertex(P(-0.7, 1.2, 0)), t2 = m.add_vertex(P(0.15, 1.2, 0)),
+               t3 = m.add_vertex(P(1.0, 1.2, 0)), s1 = m.add_vertex(P(-0.7, -1.2, 0)), s2 = m.add_vertex(P(0.15, -1.2, 0)),
+               s3 = m.add_vertex(P(1.0, -1.2, 0));
+    for(const auto& f : {std::array<Mesh::Vertex_index, 3>{p, a, t1}, {a, t2, t1}, {a, b, t2}, {b, t3, t2}, {b, q, t3},
+                         {a, p, s1}, {a, s1, s2}, {b, a, s2}, {b, s2, s3}, {q, b, s3}})
+      REQUIRE(m.add_face(f[0], f[1], f[2]) != Mesh::null_face());
+    return m;
+  };
+  const auto np = DS::parameters::maximum_edge_length(1.42, DS::parameters::minimum_edge_length(0.6)).do_flip(false);
+  Mesh kept = strip();
+  const double area = PMP::area(kept);
+  CHECK(DS::relax_mesh_region(kept, all_faces(kept), np).collapses == 0);
+  CHECK(shortest_edge(kept) == Approx(0.3));
+
+  Mesh m = strip();
+  const auto r = DS::relax_mesh_region(m, all_faces(m), DS::parameters::maximum_length_after_collapse(1.6, np));
+  m.collect_garbage();
+  REQUIRE(CGAL::is_valid_polygon_mesh(m));
+  CHECK(r.collapses == 1);
+  CHECK(r.splits >= 2); // the stretched edges (at least those to p and q), split after the collapse
+  CHECK(shortest_edge(m) >= 0.6);
+  CHECK(longest_edge(m) <= 1.42);
+  CHECK(all_normals_up(m));
+  CHECK(PMP::area(m) == Approx(area));
+
+  CHECK_THROWS_WITH(DS::relax_mesh_region(m, all_faces(m), DS::parameters::maximum_length_after_collapse(1.0, np)),
+                    Catch::Contains("maximum_length_after_collapse"));
 }
 
 TEST_CASE("valence flips lower the valence energy and keep the mesh flat", "[mesh_relaxation]")
