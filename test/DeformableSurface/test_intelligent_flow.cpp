@@ -297,3 +297,27 @@ TEST_CASE("evolve_surface grows a sphere at the constant speed, and the result d
   for(auto v : m.vertices())
     CHECK(std::sqrt(CGAL::to_double((m.point(v) - CGAL::ORIGIN).squared_length())) == Approx(2 + s.time).margin(0.05));
 }
+
+TEST_CASE("a surface whose short edge shortens the time step is not taken for stationary", "[intelligent_flow]")
+{
+  // a growing sphere with one edge of a hundredth of the target length: until the relaxation
+  // collapses it, the steps are a hundred times shorter and the vertices move a hundred times
+  // less, but the surface grows at the same speed
+  Mesh m;
+  DS::add_seed_sphere(m, P3(0, 0, 0), 2, 0.5);
+  const auto h = m.halfedge(*m.edges().begin());
+  const P3 a = m.point(m.target(h));
+  m.point(m.source(h)) = a + 0.01 * (m.point(m.source(h)) - a);
+  DS::Intelligent_flow_3<Mesh, DS::Constant_speed> flow(m, DS::Constant_speed(1),
+                                                        DSP::target_edge_length(0.5, DSP::convergence_tolerance(0.01, CGAL::parameters::number_of_iterations(30u))));
+  const auto s = flow.run();
+  CHECK(!s.converged);
+  CHECK(s.steps == 30);
+  CHECK(s.last_time_step < 0.02 * 0.25 * 0.5); // the short edge is still there
+  CHECK(s.front_change > 0.1); // the nominal step's move (a quarter of 0.6 edge), not 0.0025
+  for(int i = 0; i < 100; ++i)  // the vertices moved a fifth of an edge: the relaxation collapses it
+    flow.step();
+  CHECK(flow.status().last_time_step > 0.1 * 0.25 * 0.5);
+  CHECK(CGAL::is_valid_polygon_mesh(m));
+  CHECK(!CGAL::Polygon_mesh_processing::does_self_intersect(m));
+}
