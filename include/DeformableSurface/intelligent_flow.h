@@ -298,11 +298,11 @@ public:
         next[i] = get(vpm_, verts_[i]) + dt * speed_value_[i] * normal_[i];
     }
     double sum2 = 0, max_move = 0;
-    std::vector<double> moves(verts_.size());
+    moves_.resize(verts_.size());
     for(std::size_t i = 0; i < verts_.size(); ++i) {
       next[i] = clamped(next[i]);
       const double d = internal::vector_length(next[i] - get(vpm_, verts_[i]));
-      moves[i] = d;
+      moves_[i] = d;
       sum2 += d * d;
       max_move = (std::max)(max_move, d);
     }
@@ -317,7 +317,7 @@ public:
       drift_.assign(verts_.size(), 0.0);
     double max_drift = 0;
     for(std::size_t i = 0; i < verts_.size(); ++i) {
-      drift_[i] += moves[i];
+      drift_[i] += moves_[i];
       max_drift = (std::max)(max_drift, drift_[i]);
     }
     time_ += dt;
@@ -419,6 +419,8 @@ public:
 
 private:
   static constexpr std::size_t stationary_steps = 10;
+  // the relaxation's shortest edge, in target edge lengths (also the edge of the nominal time step)
+  static constexpr double min_edge_ratio = 0.6;
   static constexpr const char* where_ = "Intelligent_flow_3";
   using Front = Front_point<Geom_traits>;
 
@@ -541,7 +543,7 @@ private:
         t = (std::min)(t, 0.5 / max_k);
       return t;
     };
-    nominal_dt_ = bound(0.6 * h_);
+    nominal_dt_ = bound(min_edge_ratio * h_);
     return bound(l);
   }
 
@@ -739,7 +741,7 @@ private:
         break;
   }
 
-  // Relaxes the whole mesh. A split vertex goes on the curve through the edge's ends that the
+  // Relaxes the mesh. A split vertex goes on the curve through the edge's ends that the
   // ends' normals define (the midpoint moved by (n_b - n_a) . (b - a) / 8 along the mean normal,
   // the sagitta on a sphere), so that the splits of a growing surface do not flatten it.
   //
@@ -764,7 +766,7 @@ private:
         // shorten the time step of the whole surface), wherever they are
         bool moved = false;
         for(auto g : CGAL::halfedges_around_face(halfedge(f, tm_), tm_))
-          moved = moved || get(drift, target(g, tm_)) >= threshold || edge_length(g) < 0.6 * h_;
+          moved = moved || get(drift, target(g, tm_)) >= threshold || edge_length(g) < min_edge_ratio * h_;
         if(!moved)
           continue;
         region.push_back(f);
@@ -800,7 +802,7 @@ private:
     const Relaxation_report report =
       relax_mesh_region(tm_, region,
                       parameters::maximum_edge_length(4.0 / 3.0 * h_,
-                      parameters::minimum_edge_length(0.6 * h_,
+                      parameters::minimum_edge_length(min_edge_ratio * h_,
                       parameters::maximum_length_after_collapse(2.0 * h_,
                       parameters::edge_split_visitor(std::ref(on_split),
                       CGAL::parameters::number_of_relaxation_steps(smoothing))))));
@@ -835,6 +837,7 @@ private:
 
   std::vector<vertex_descriptor> verts_;
   std::vector<double> drift_; // how far each vertex of verts_ moved since it was last relaxed
+  std::vector<double> moves_; // how far each vertex moves in this step
   std::vector<Vector_3> normal_;
   std::vector<double> speed_value_, curvature_weight_, signed_weight_, area_, mean_curvature_, stiffness_;
   std::vector<Collision> collisions_;

@@ -264,8 +264,8 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
     auto removed = get(CGAL::dynamic_edge_property_t<bool>(), tm);
     // a collapse may make an edge longer than max_len (up to collapse_len): such edges are split
     // after the collapses (their halves are longer than min_len, so that they do not collapse again)
-    std::vector<vertex_descriptor> stretched;
-    auto removed_vertex = get(CGAL::dynamic_vertex_property_t<bool>(), tm);
+    const bool resplit = collapse_len > max_len && collapse_len < inf;
+    std::vector<vertex_descriptor> stretched, removed_vertices; // only when resplit
     for(edge_descriptor e : candidates) {
       if(get(removed, e))
         continue;
@@ -304,16 +304,19 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
           put(removed, edge(prev(g, tm), tm), true);
           put(gone, face(g, tm), true);
         }
-      put(removed_vertex, a, true);
       const vertex_descriptor kept = CGAL::Euler::collapse_edge(e, tm);
       put(vpm, kept, target_point);
       ++report.collapses;
-      stretched.push_back(kept);
+      if(resplit) {
+        removed_vertices.push_back(a);
+        stretched.push_back(kept);
+      }
     }
-    if(collapse_len > max_len && collapse_len < inf) {
+    if(resplit) {
+      std::sort(removed_vertices.begin(), removed_vertices.end());
       std::vector<edge_descriptor> long_edges;
       for(vertex_descriptor v : stretched)
-        if(!get(removed_vertex, v))
+        if(!std::binary_search(removed_vertices.begin(), removed_vertices.end(), v))
           for(halfedge_descriptor g : CGAL::halfedges_around_target(halfedge(v, tm), tm))
             if(len(g) > max_len)
               long_edges.push_back(edge(g, tm));
