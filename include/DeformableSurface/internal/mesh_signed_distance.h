@@ -51,105 +51,133 @@ struct Grid_frame_3
   }
 };
 
-// The signed distance to the closed triangle mesh `tm` at every sample of `grid`: exact (AABB tree
-// and Side_of_triangle_mesh) at the samples within a cell and a half of a face's box, +-far at the
-// others, which take the side of the connected region of such samples they belong to (one side
-// test per region, by flood fill). Throws std::invalid_argument (from `where`) when `tm` is empty or
-// not a closed triangle mesh.
+// The signed distance to the closed triangle mesh `tm` at the samples of regular grids: exact (AABB
+// tree and Side_of_triangle_mesh) at the samples within a cell and a half of a face's box, +-far at
+// the others, which take the side of the connected region of such samples they belong to (one side
+// test per region, by flood fill). The tree is built once, for as many grids as needed. Throws
+// std::invalid_argument (from `where`) when `tm` is empty or not a closed triangle mesh.
+template <class GeomTraits, class TriangleMesh, class VertexPointMap>
+class Mesh_signed_distance_3
+{
+  using Point_3 = typename GeomTraits::Point_3;
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<GeomTraits, Primitive> >;
+
+public:
+  Mesh_signed_distance_3(const TriangleMesh& tm, VertexPointMap vpm, const char* where)
+    : tm_(checked(tm, where)), vpm_(vpm), tree_(faces(tm).first, faces(tm).second, tm, vpm), side_(tree_)
+  {
+    tree_.accelerate_distance_queries();
+  }
+
+  template <class ConcurrencyTag>
+  std::vector<double> sample(const Grid_frame_3& grid, double far) const
+  {
+    const auto& dims = grid.dims;
+    const auto& h = grid.spacing;
+    const std::size_t n = grid.size();
+    const auto point = [&](std::size_t l) {
+      const auto c = grid.position(l);
+      return Point_3(c[0], c[1], c[2]);
+    };
+    std::vector<double> values(n, std::numeric_limits<double>::quiet_NaN());
+    std::vector<std::size_t> near;
+    for(auto f : faces(tm_)) {
+      std::array<double, 3> lo, hi;
+      lo.fill(std::numeric_limits<double>::infinity());
+      hi.fill(-std::numeric_limits<double>::infinity());
+      for(auto v : vertices_around_face(halfedge(f, tm_), tm_)) {
+        const auto& p = get(vpm_, v);
+        const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+        for(int a = 0; a < 3; ++a) {
+          lo[a] = (std::min)(lo[a], c[a]);
+          hi[a] = (std::max)(hi[a], c[a]);
+        }
+      }
+      std::array<std::size_t, 3> i0, i1;
+      bool empty = false;
+      for(int a = 0; a < 3; ++a) {
+        const double t0 = std::floor((lo[a] - grid.origin[a]) / h[a] - 1.5);
+        const double t1 = std::ceil((hi[a] - grid.origin[a]) / h[a] + 1.5);
+        if(!(t1 >= 0 && t0 <= double(dims[a] - 1))) {
+          empty = true;
+          break;
+        }
+        i0[a] = std::size_t((std::max)(t0, 0.0));
+        i1[a] = std::size_t((std::min)(t1, double(dims[a] - 1)));
+      }
+      if(empty)
+        continue;
+      for(std::size_t k = i0[2]; k <= i1[2]; ++k)
+        for(std::size_t j = i0[1]; j <= i1[1]; ++j)
+          for(std::size_t i = i0[0]; i <= i1[0]; ++i) {
+            const std::size_t l = grid.linear(i, j, k);
+            if(std::isnan(values[l])) {
+              values[l] = 0; // marked; computed below
+              near.push_back(l);
+            }
+          }
+    }
+    parallel_for<ConcurrencyTag>(near.size(), [&](std::size_t s) {
+      const std::size_t l = near[s];
+      const Point_3 p = point(l);
+      const double d = std::sqrt(CGAL::to_double(tree_.squared_distance(p)));
+      values[l] = side_(p) == CGAL::ON_BOUNDED_SIDE ? -d : d;
+    }, 64);
+    // the other samples: one side test per connected region of them
+    std::vector<std::size_t> queue;
+    for(std::size_t l0 = 0; l0 < n; ++l0) {
+      if(!std::isnan(values[l0]))
+        continue;
+      const double value = side_(point(l0)) == CGAL::ON_BOUNDED_SIDE ? -far : far;
+      values[l0] = value;
+      queue.assign(1, l0);
+      while(!queue.empty()) {
+        const std::size_t l = queue.back();
+        queue.pop_back();
+        const auto idx = grid.unravel(l);
+        for(int a = 0; a < 3; ++a)
+          for(long o : {-1L, 1L}) {
+            const long t = long(idx[a]) + o;
+            if(t < 0 || t >= long(dims[a]))
+              continue;
+            auto nb = idx;
+            nb[a] = std::size_t(t);
+            const std::size_t m = grid.linear(nb[0], nb[1], nb[2]);
+            if(std::isnan(values[m])) {
+              values[m] = value;
+              queue.push_back(m);
+            }
+          }
+      }
+    }
+    return values;
+  }
+
+private:
+  static const TriangleMesh& checked(const TriangleMesh& tm, const char* where)
+  {
+    if(faces(tm).empty())
+      throw_invalid_argument(where, "the mesh is empty");
+    if(!CGAL::is_triangle_mesh(tm) || !CGAL::is_closed(tm))
+      throw_invalid_argument(where, "the mesh must be a closed triangle mesh");
+    return tm;
+  }
+
+  const TriangleMesh& tm_;
+  VertexPointMap vpm_;
+  Tree tree_;
+  CGAL::Side_of_triangle_mesh<TriangleMesh, GeomTraits, VertexPointMap> side_;
+};
+
+// The signed distance to the closed triangle mesh `tm` at every sample of `grid` (see
+// Mesh_signed_distance_3).
 template <class GeomTraits, class ConcurrencyTag, class TriangleMesh, class VertexPointMap>
 std::vector<double> mesh_signed_distance(const Grid_frame_3& grid, const TriangleMesh& tm, VertexPointMap vpm,
                                          double far, const char* where)
 {
-  using Point_3 = typename GeomTraits::Point_3;
-  if(faces(tm).empty())
-    throw_invalid_argument(where, "the mesh is empty");
-  if(!CGAL::is_triangle_mesh(tm) || !CGAL::is_closed(tm))
-    throw_invalid_argument(where, "the mesh must be a closed triangle mesh");
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<GeomTraits, Primitive> >;
-  Tree tree(faces(tm).first, faces(tm).second, tm, vpm);
-  tree.accelerate_distance_queries();
-  CGAL::Side_of_triangle_mesh<TriangleMesh, GeomTraits, VertexPointMap> side(tree);
-
-  const auto& dims = grid.dims;
-  const auto& h = grid.spacing;
-  const std::size_t n = grid.size();
-  const auto point = [&](std::size_t l) {
-    const auto c = grid.position(l);
-    return Point_3(c[0], c[1], c[2]);
-  };
-  std::vector<double> values(n, std::numeric_limits<double>::quiet_NaN());
-  std::vector<std::size_t> near;
-  for(auto f : faces(tm)) {
-    std::array<double, 3> lo, hi;
-    lo.fill(std::numeric_limits<double>::infinity());
-    hi.fill(-std::numeric_limits<double>::infinity());
-    for(auto v : vertices_around_face(halfedge(f, tm), tm)) {
-      const auto& p = get(vpm, v);
-      const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-      for(int a = 0; a < 3; ++a) {
-        lo[a] = (std::min)(lo[a], c[a]);
-        hi[a] = (std::max)(hi[a], c[a]);
-      }
-    }
-    std::array<std::size_t, 3> i0, i1;
-    bool empty = false;
-    for(int a = 0; a < 3; ++a) {
-      const double t0 = std::floor((lo[a] - grid.origin[a]) / h[a] - 1.5);
-      const double t1 = std::ceil((hi[a] - grid.origin[a]) / h[a] + 1.5);
-      if(!(t1 >= 0 && t0 <= double(dims[a] - 1))) {
-        empty = true;
-        break;
-      }
-      i0[a] = std::size_t((std::max)(t0, 0.0));
-      i1[a] = std::size_t((std::min)(t1, double(dims[a] - 1)));
-    }
-    if(empty)
-      continue;
-    for(std::size_t k = i0[2]; k <= i1[2]; ++k)
-      for(std::size_t j = i0[1]; j <= i1[1]; ++j)
-        for(std::size_t i = i0[0]; i <= i1[0]; ++i) {
-          const std::size_t l = grid.linear(i, j, k);
-          if(std::isnan(values[l])) {
-            values[l] = 0; // marked; computed below
-            near.push_back(l);
-          }
-        }
-  }
-  parallel_for<ConcurrencyTag>(near.size(), [&](std::size_t s) {
-    const std::size_t l = near[s];
-    const Point_3 p = point(l);
-    const double d = std::sqrt(CGAL::to_double(tree.squared_distance(p)));
-    values[l] = side(p) == CGAL::ON_BOUNDED_SIDE ? -d : d;
-  }, 64);
-  // the other samples: one side test per connected region of them
-  std::vector<std::size_t> queue;
-  for(std::size_t l0 = 0; l0 < n; ++l0) {
-    if(!std::isnan(values[l0]))
-      continue;
-    const double value = side(point(l0)) == CGAL::ON_BOUNDED_SIDE ? -far : far;
-    values[l0] = value;
-    queue.assign(1, l0);
-    while(!queue.empty()) {
-      const std::size_t l = queue.back();
-      queue.pop_back();
-      const auto idx = grid.unravel(l);
-      for(int a = 0; a < 3; ++a)
-        for(long o : {-1L, 1L}) {
-          const long t = long(idx[a]) + o;
-          if(t < 0 || t >= long(dims[a]))
-            continue;
-          auto nb = idx;
-          nb[a] = std::size_t(t);
-          const std::size_t m = grid.linear(nb[0], nb[1], nb[2]);
-          if(std::isnan(values[m])) {
-            values[m] = value;
-            queue.push_back(m);
-          }
-        }
-    }
-  }
-  return values;
+  return Mesh_signed_distance_3<GeomTraits, TriangleMesh, VertexPointMap>(tm, vpm, where)
+    .template sample<ConcurrencyTag>(grid, far);
 }
 
 // Adds the zero level of the sampled `values` to `mesh` (marching cubes; samples outside the grid
