@@ -147,6 +147,7 @@ int main(int argc, char** argv)
     ds_example::summary("merges", status.merges);
     ds_example::summary("splits", status.splits);
     ds_example::summary("re_extractions", status.re_extractions);
+    ds_example::summary("local_re_extractions", status.local_re_extractions);
     ds_example::summary("sharp_edges", status.sharp_edges);
     ds_example::summary("converged", status.converged ? 1 : 0);
     ds_example::summary("time", status.time);

@@ -321,3 +321,79 @@ TEST_CASE("a surface whose short edge shortens the time step is not taken for st
   CHECK(CGAL::is_valid_polygon_mesh(m));
   CHECK(!CGAL::Polygon_mesh_processing::does_self_intersect(m));
 }
+
+TEST_CASE("a merge re-extracts the surface in a box around the collision and keeps the rest of the mesh", "[intelligent_flow]")
+{
+  // two spheres whose facing caps grow towards each other (F = 1 in the slab |x| < 2.5, 0 outside):
+  // the collision is between them, and their far sides do not move
+  Mesh m;
+  DS::add_seed_sphere(m, P3(-4.2, 0.1, 0.2), 3, 0.5);
+  DS::add_seed_sphere(m, P3(4.2, 0.1, 0.2), 3, 0.5);
+  auto slab = [](const DS::Front_point<K>& q) { return std::abs(q.position.x()) < 2.5 ? 1.0 : 0.0; };
+  DS::Intelligent_flow_3<Mesh, decltype(slab)> flow(m, slab, DSP::target_edge_length(0.5));
+  std::vector<P3> far_before;
+  for(int i = 0; i < 200 && flow.status().re_extractions == 0; ++i) {
+    far_before.clear();
+    for(auto v : m.vertices())
+      if(std::abs(m.point(v).x()) > 5)
+        far_before.push_back(m.point(v));
+    flow.step();
+  }
+  const DS::Intelligent_flow_status s = flow.status();
+  REQUIRE(s.re_extractions == 1);
+  CHECK(s.merges == 1);
+  CHECK(s.local_re_extractions == 1);
+  const DS::Mesh_topology t = DS::mesh_topology(m);
+  CHECK(t.components == 1);
+  CHECK(t.genus == 0);
+  CHECK(CGAL::is_valid_polygon_mesh(m));
+  CHECK(CGAL::is_closed(m));
+  CHECK(!PMP::does_self_intersect(m));
+  // the far sides are the same vertices at the same places
+  std::vector<P3> far_after;
+  for(auto v : m.vertices())
+    if(std::abs(m.point(v).x()) > 5)
+      far_after.push_back(m.point(v));
+  std::sort(far_before.begin(), far_before.end());
+  std::sort(far_after.begin(), far_after.end());
+  CHECK(far_before.size() > 100);
+  CHECK(far_after == far_before);
+  // the neck is a surface near the distance of the two caps
+  double neck = std::numeric_limits<double>::infinity();
+  for(auto v : m.vertices())
+    if(std::abs(m.point(v).x()) < 0.5)
+      neck = (std::min)(neck, std::hypot(CGAL::to_double(m.point(v).y()) - 0.1, CGAL::to_double(m.point(v).z()) - 0.2));
+  CHECK(neck > 0.5);
+}
+
+TEST_CASE("a component smaller than the resolution is removed and does not bound the time step", "[intelligent_flow]")
+{
+  // a growing sphere, and a tetrahedron of edge 0.025 (a twentieth of the target edge) that the
+  // relaxation cannot collapse
+  Mesh m;
+  DS::add_seed_sphere(m, P3(0, 0, 0), 2, 0.5);
+  const double e = 0.025;
+  std::vector<Mesh::Vertex_index> t;
+  for(const P3& p : {P3(5, 5, 5), P3(5 + e, 5, 5), P3(5, 5 + e, 5), P3(5, 5, 5 + e)})
+    t.push_back(m.add_vertex(p));
+  m.add_face(t[0], t[2], t[1]);
+  m.add_face(t[0], t[1], t[3]);
+  m.add_face(t[0], t[3], t[2]);
+  m.add_face(t[1], t[2], t[3]);
+  REQUIRE(DS::mesh_topology(m).components == 2);
+  DS::Intelligent_flow_3<Mesh, DS::Constant_speed> flow(m, DS::Constant_speed(1), DSP::target_edge_length(0.5));
+  flow.step();
+  CHECK(flow.status().removed_specks == 1);
+  CHECK(DS::mesh_topology(m).components == 1);
+  CHECK(CGAL::is_valid_polygon_mesh(m));
+  CHECK(CGAL::is_closed(m));
+  flow.step();
+  CHECK(flow.status().last_time_step > 0.1 * 0.25 * 0.5); // the step of the sphere's edges
+  // a sphere shrinking to nothing vanishes
+  Mesh s;
+  DS::add_seed_sphere(s, P3(0, 0, 0), 1, 0.5);
+  const auto shrunk = DS::evolve_surface(s, DS::Constant_speed(-1), DSP::target_edge_length(0.5, CGAL::parameters::number_of_iterations(1000u)));
+  CHECK(shrunk.vanished);
+  CHECK(shrunk.steps < 1000);
+  CHECK(faces(s).empty());
+}
