@@ -13,7 +13,8 @@
 //   cube        a cube of half side 16
 //   skull       CGAL's skull_2.9.inr at iso 2.9 (64^3 voxels of 3.9 mm)
 //   liver       CGAL's liver.inr.gz at iso 127 (438 x 353 x 165 voxels), target edge 2 voxels, the
-//               peers' facet distance 0.5 voxel; not in the default list, and to be run with
+//               peers' facet distance 0.5 voxel; not in the default list (the flow takes about 4
+//               minutes there), and to be run with
 //               --methods mesh_3,intelligent_flow: the Surface_mesher ran out of this machine's
 //               24 GB there (at 0.1 and at 0.5 voxel: it resolves the staircase of the segmented
 //               image)
