@@ -444,6 +444,7 @@ private:
   static constexpr double min_edge_ratio = 0.6;
   static constexpr const char* where_ = "Intelligent_flow_3";
   using Front = Front_point<Geom_traits>;
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
 
   struct Collision
   {
@@ -453,7 +454,7 @@ private:
 
   static double inf() { return std::numeric_limits<double>::infinity(); }
 
-  double edge_length(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor hd) const
+  double edge_length(halfedge_descriptor hd) const
   {
     return internal::vector_length(get(vpm_, target(hd, tm_)) - get(vpm_, source(hd, tm_)));
   }
@@ -708,19 +709,10 @@ private:
     const double reach = delta_ + s;
     for(const Collision& c : collisions_) {
       const double x[3] = {CGAL::to_double(c.where.x()), CGAL::to_double(c.where.y()), CGAL::to_double(c.where.z())};
-      std::size_t i0[3], i1[3];
-      bool outside = false;
-      for(int a = 0; a < 3; ++a) {
-        const double t0 = std::floor((x[a] - reach - grid.origin[a]) / s);
-        const double t1 = std::ceil((x[a] + reach - grid.origin[a]) / s);
-        if(t1 < 0 || t0 > double(grid.dims[a] - 1)) {
-          outside = true;
-          break;
-        }
-        i0[a] = std::size_t((std::max)(0.0, t0));
-        i1[a] = std::size_t((std::min)(double(grid.dims[a] - 1), t1));
-      }
-      if(outside)
+      const std::array<double, 3> lo{{x[0] - reach, x[1] - reach, x[2] - reach}};
+      const std::array<double, 3> hi{{x[0] + reach, x[1] + reach, x[2] + reach}};
+      std::array<std::size_t, 3> i0, i1;
+      if(!grid.index_range(lo, hi, 0, i0, i1))
         continue;
       for(std::size_t k = i0[2]; k <= i1[2]; ++k)
         for(std::size_t j = i0[1]; j <= i1[1]; ++j)
@@ -832,7 +824,7 @@ private:
   // its faces around the vertices within half an edge beyond the box, so that a band about an edge
   // wide separates each boundary loop of the hole from a boundary loop of the patch, which follows
   // it (the signed distance is unchanged near the box's sides); the two loops of each pair are
-  // joined by a strip of triangles (the shorter rung first, as in contour stitching). The result is
+  // joined by the strip of triangles of least total rung length (as in contour stitching). The result is
   // checked (a closed, manifold mesh without self-intersection near the boxes); the function
   // returns false, the mesh untouched, when a check fails or the loops do not pair up, and the
   // caller re-extracts the whole surface.
@@ -895,8 +887,6 @@ private:
   // The local re-extraction in boxes grown by `extra`.
   bool re_extract_in_boxes(double extra, std::size_t& merges, std::size_t& splits)
   {
-    using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
-    using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
     const double s = h_;
     const double core = delta_ + s + 1.5 * s + extra; // the changed samples' reach, and an edge and a half
     std::vector<Box> boxes;
@@ -1068,7 +1058,7 @@ private:
       taken[arg] = true;
       rim_of[i] = arg;
     }
-    // the strips: along the hole's border, and back along the patch's, the shorter rung first
+    // the strips: along the hole's border, and back along the patch's
     std::vector<face_descriptor> strip;
     for(std::size_t i = 0; i < holes.size(); ++i) {
       std::vector<vertex_descriptor> a, b;
@@ -1159,8 +1149,6 @@ private:
   // and bound the time step of the whole surface.
   void remove_specks()
   {
-    using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
-    using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
     constexpr std::size_t most = 64; // the most vertices of a speck
     std::vector<vertex_descriptor> gone;
     auto seen = get(CGAL::dynamic_vertex_property_t<bool>(), tm_);

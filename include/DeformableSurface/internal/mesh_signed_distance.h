@@ -43,6 +43,21 @@ struct Grid_frame_3
   {
     return {{l % dims[0], (l / dims[0]) % dims[1], l / (dims[0] * dims[1])}};
   }
+  // The index ranges [i0, i1] of the samples from `lo` to `hi` (coordinates), widened by `pad` cells
+  // and clipped to the grid; false when they miss it.
+  bool index_range(const std::array<double, 3>& lo, const std::array<double, 3>& hi, double pad,
+                   std::array<std::size_t, 3>& i0, std::array<std::size_t, 3>& i1) const
+  {
+    for(int a = 0; a < 3; ++a) {
+      const double t0 = std::floor((lo[a] - origin[a]) / spacing[a] - pad);
+      const double t1 = std::ceil((hi[a] - origin[a]) / spacing[a] + pad);
+      if(!(t1 >= 0 && t0 <= double(dims[a] - 1)))
+        return false;
+      i0[a] = std::size_t((std::max)(t0, 0.0));
+      i1[a] = std::size_t((std::min)(t1, double(dims[a] - 1)));
+    }
+    return true;
+  }
   std::array<double, 3> position(std::size_t l) const
   {
     const auto idx = unravel(l);
@@ -74,7 +89,6 @@ public:
   std::vector<double> sample(const Grid_frame_3& grid, double far) const
   {
     const auto& dims = grid.dims;
-    const auto& h = grid.spacing;
     const std::size_t n = grid.size();
     const auto point = [&](std::size_t l) {
       const auto c = grid.position(l);
@@ -95,18 +109,7 @@ public:
         }
       }
       std::array<std::size_t, 3> i0, i1;
-      bool empty = false;
-      for(int a = 0; a < 3; ++a) {
-        const double t0 = std::floor((lo[a] - grid.origin[a]) / h[a] - 1.5);
-        const double t1 = std::ceil((hi[a] - grid.origin[a]) / h[a] + 1.5);
-        if(!(t1 >= 0 && t0 <= double(dims[a] - 1))) {
-          empty = true;
-          break;
-        }
-        i0[a] = std::size_t((std::max)(t0, 0.0));
-        i1[a] = std::size_t((std::min)(t1, double(dims[a] - 1)));
-      }
-      if(empty)
+      if(!grid.index_range(lo, hi, 1.5, i0, i1))
         continue;
       for(std::size_t k = i0[2]; k <= i1[2]; ++k)
         for(std::size_t j = i0[1]; j <= i1[1]; ++j)
