@@ -12,7 +12,9 @@
 #include <CGAL/Image_3.h>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -154,6 +156,21 @@ public:
   {
     const auto g = grid_.gradient(to_coords(p));
     return Vector_3(g[0], g[1], g[2]);
+  }
+  /// The first-order signed distance from `p` to the iso-surface `value = iso`:
+  /// `(iso - value(p)) / |gradient(p)|`, positive where the value is below `iso` (outside an object
+  /// brighter than its background), exact for a linear image. Where the gradient vanishes (a flat
+  /// part of the image, no iso-surface nearby), `+-infinity` (0 on the iso-surface itself). The
+  /// `fitting_distance` of `Intelligent_flow_3` on an image.
+  FT iso_surface_distance(const Point_3& p, double iso) const
+  {
+    const auto x = to_coords(p);
+    const double d = iso - grid_.value(x);
+    const auto g = grid_.gradient(x);
+    const double norm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    if(!(norm > 0))
+      return FT(d == 0 ? 0.0 : std::copysign(std::numeric_limits<double>::infinity(), d));
+    return FT(d / norm);
   }
   /// @}
 

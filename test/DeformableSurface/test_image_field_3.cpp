@@ -57,6 +57,22 @@ TEMPLATE_TEST_CASE("trilinear value and gradient reproduce a linear function in 
       }
 }
 
+TEST_CASE("the iso-surface distance is exact on a linear image and infinite where the image is flat", "[image_field_3]")
+{
+  using P = Epick::Point_3;
+  // |grad I| = 5: the distance to the plane 3x + 4y = iso, positive on the darker side
+  const auto lin = [](double x, double y, double) { return 3 * x + 4 * y; };
+  const auto img = make_image<Epick>({6, 6, 3}, {0.5, 0.5, 1}, P(0, 0, 0), lin);
+  for(const P& p : {P(0.3, 0.7, 1), P(2.1, 0.2, 0.5), P(1.0, 1.0, 2)}) {
+    const double plane = (lin(p.x(), p.y(), 0) - 7) / 5;
+    CHECK(CGAL::to_double(img.iso_surface_distance(p, 7)) == Approx(-plane).margin(1e-12));
+  }
+  const auto flat = make_image<Epick>({3, 3, 3}, {1, 1, 1}, P(0, 0, 0), [](double, double, double) { return 2.0; });
+  CHECK(flat.iso_surface_distance(P(1, 1, 1), 3) == std::numeric_limits<double>::infinity());
+  CHECK(flat.iso_surface_distance(P(1, 1, 1), 1) == -std::numeric_limits<double>::infinity());
+  CHECK(flat.iso_surface_distance(P(1, 1, 1), 2) == 0);
+}
+
 TEST_CASE("outside the image the field is extended by its border value", "[image_field_3]")
 {
   using P = Epick::Point_3;
