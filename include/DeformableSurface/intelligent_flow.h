@@ -7,6 +7,7 @@
 /// application speed `F` (a `SpeedFunction`), kept well shaped by the relaxation toolkit, merging and
 /// splitting on the fly by a local change of its signed distance and a re-extraction.
 
+#include <DeformableSurface/adaptive_refinement.h>
 #include <DeformableSurface/differential_operators.h>
 #include <DeformableSurface/feature_recovery.h>
 #include <DeformableSurface/image_field_3.h>
@@ -45,6 +46,8 @@
 #include <cstddef>
 #include <iterator>
 #include <limits>
+#include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -69,11 +72,27 @@ struct Intelligent_flow_status
   double time = 0;                 ///< the evolution time reached (sum of the time steps)
   double last_time_step = 0;       ///< the time step of the last step
   double front_change = 0;         ///< how fast the surface moves: the RMS displacement of the vertices in the last step, in target edge lengths, scaled up to the nominal time step (see `Intelligent_flow_3`)
+  std::size_t refinement_levels = 0; ///< levels of the refinement that fits the data (see `Intelligent_flow_3::refine()`)
+  std::size_t refined_faces = 0;   ///< faces that those levels refined (their fitting error was above the `fitting_tolerance`)
   std::size_t sharp_edges = 0;     ///< edges on the sharp edges recovered at the end of `run()` (see `sharpness_angle`)
   double seconds = 0;              ///< wall-clock seconds of `run()`
   bool converged = false;          ///< the surface became stationary (see `convergence_tolerance`)
   bool vanished = false;           ///< the surface shrank to nothing
   bool cancelled = false;          ///< a visitor stopped the run
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceModels
+  What `Intelligent_flow_3::refine()` did.
+*/
+struct Flow_refinement_report
+{
+  std::size_t levels = 0;               ///< levels done (not counting an undone one)
+  std::vector<std::size_t> faces_above; ///< the faces above the `fitting_tolerance` before each level tried
+  std::size_t faces_above_at_end = 0;   ///< the faces still above it at the end
+  double max_error_at_end = 0;          ///< the largest fitting error of a face at the end (of the faces that are measured, see `refine()`)
+  bool converged = false;               ///< no face is above the tolerance any more
+  bool undone = false;                  ///< the last level tried left the mesh self-intersecting, and was undone
 };
 
 /*!
@@ -89,10 +108,11 @@ struct Intelligent_flow_status
   1. the vertex normals and mean curvatures (cotangent formula, `vertex_curvature()`), and `F` at
      every vertex (an error if it is not finite);
   2. an explicit step `p += dt F n` with the stable time step
-     `dt = min(c l / max |F|, c l^2 / max b, 1 / (2 max |dF/dn|))` (`l` the shortest edge, `b` the
+     `dt = min(c l / max |F|, c l^2 / max b, 1 / max |dF/dn|)` (`l` the shortest edge, `b` the
      curvature weight of `F`, `c` the `cfl_number`, `dF/dn` the rate of change of `F` along the
-     normal, by central differences: the bound that keeps the step from overshooting the surface
-     where `F` vanishes), or the given `time_step`; vertices stay in the `domain` box. With
+     normal, by central differences over a twentieth of a target edge: the bound that keeps the step
+     from overshooting the surface where `F` vanishes, which an image's edge can make steep on the
+     scale of a coarse mesh), or the given `time_step`; vertices stay in the `domain` box. With
      `semi_implicit(true)`, the curvature term `b H n` (`H n` the cotangent Laplacian of the
      positions over twice the mixed area) is taken at the end of the step, as in the implicit
      fairing of Desbrun et al.: `(I - dt B L) p' = p + dt (F - b H) n`, solved by BiCGSTAB (a
@@ -124,12 +144,16 @@ struct Intelligent_flow_status
 
   The run stops when the surface is stationary: the RMS displacement of the vertices stays under
   `convergence_tolerance` target edge lengths per step for 10 steps, a step's displacement scaled
-  up to the nominal time step when it was shorter (the stable step of a mesh whose shortest edge
-  is the relaxation's minimum, 0.6 target edge lengths), so that the short steps that a few short
-  edges force (as after a re-extraction) do not pass for a stationary surface. The curvature term of a speed
+  up to the nominal time step when it was shorter (the CFL bound of a mesh whose shortest edge
+  is the relaxation's minimum, 0.6 target edge lengths, without the bound of `dF/dn`), so that the
+  short steps that a few short edges or a steep speed force (as after a re-extraction, or near an
+  image's edge) do not pass for a stationary surface. The curvature term of a speed
   rounds the sharp edges and corners of the data off (by about a voxel for an image): at the end of
   `run()`, `recover_sharp_features()` cuts the mesh along the lines where the flat parts of the
-  surface meet at more than the `sharpness_angle`, and leaves the smooth parts as they are.
+  surface meet at more than the `sharpness_angle`, and leaves the smooth parts as they are. Then
+  `refine()` refines, by up to `number_of_refinement_levels` levels, the faces that miss the data
+  given by the `fitting_distance` by more than the `fitting_tolerance` (where the mesh is too
+  coarse for the curvature, or misses a detail), and projects their vertices onto the data.
 
   \tparam TriangleMesh a model of `MutableFaceGraph` with an internal `vertex_point` property map
           (tested with `CGAL::Surface_mesh`).
@@ -157,6 +181,8 @@ public:
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
   /// The mesh's face type.
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  /// The signed distance to the data of `refine()` (see `fitting_distance`).
+  using Distance = std::function<double(const Point_3&)>;
   /// @}
 
   /// \name Creation
@@ -226,6 +252,23 @@ public:
         \cgalParamType{`double`}
         \cgalParamDefault{40}
       \cgalParamNEnd
+      \cgalParamNBegin{fitting_distance}
+        \cgalParamDescription{the signed distance to the data (positive outside), a callable
+          `double(const Point_3&)`, that `refine()` fits: for an image, `[&](const Point_3& p) {
+          return image.iso_surface_distance(p, iso); }`}
+        \cgalParamType{a callable}
+        \cgalParamDefault{none: `refine()` refines where the curvature is high}
+      \cgalParamNEnd
+      \cgalParamNBegin{fitting_tolerance}
+        \cgalParamDescription{the fitting error of a face (see `refine()`) above which it is refined}
+        \cgalParamType{`double`}
+        \cgalParamDefault{a tenth of the `target_edge_length`}
+      \cgalParamNEnd
+      \cgalParamNBegin{number_of_refinement_levels}
+        \cgalParamDescription{the levels of `refine()` at the end of `run()` (at most 6)}
+        \cgalParamType{`unsigned int`}
+        \cgalParamDefault{2 with a `fitting_distance`, else 0}
+      \cgalParamNEnd
     \cgalNamedParamsEnd
 
     \throws std::invalid_argument when `tm` is empty, not a closed triangle mesh, has a non-finite
@@ -276,6 +319,12 @@ public:
     sharpness_ = double(choose_parameter(get_parameter(np, CGAL::internal_np::sharpness_angle), 40.0));
     if(!(sharpness_ == 0 || (sharpness_ >= 10 && sharpness_ <= 150)))
       internal::throw_invalid_argument(where_, "parameter 'sharpness_angle' must be 0 or between 10 and 150 degrees");
+    fitting_distance_ = choose_parameter(get_parameter(np, internal_np::fitting_distance), Distance());
+    fitting_tolerance_ = double(choose_parameter(get_parameter(np, internal_np::fitting_tolerance), 0.1 * h_));
+    internal::check_positive(fitting_tolerance_, where_, "fitting_tolerance");
+    levels_ = unsigned(choose_parameter(get_parameter(np, internal_np::number_of_refinement_levels), fitting_distance_ ? 2u : 0u));
+    if(levels_ > max_refinement_levels)
+      internal::throw_invalid_argument(where_, "parameter 'number_of_refinement_levels' must be at most 6");
     const CGAL::Bbox_3 unbounded(-inf(), -inf(), -inf(), inf(), inf(), inf());
     domain_ = choose_parameter(get_parameter(np, internal_np::domain), unbounded);
     if(!(domain_.xmin() <= domain_.xmax() && domain_.ymin() <= domain_.ymax() && domain_.zmin() <= domain_.zmax()))
@@ -307,6 +356,7 @@ public:
       vanished_ = true;
       return false;
     }
+    sharp_pairs_.clear();
     evaluate();
     const double dt = time_step();
     std::vector<Point_3> next = semi_implicit_ ? semi_implicit_positions(dt) : std::vector<Point_3>();
@@ -371,7 +421,8 @@ public:
   /*!
     Runs `step()` until the surface is stationary or vanishes, `number_of_iterations` steps are
     done, or the visitor (a model of `Visitor`) returns `false`, then recovers the sharp edges
-    (unless the visitor stopped the run or `sharpness_angle` is 0). The visitor is called after
+    (unless `sharpness_angle` is 0) and refines the mesh where it does not fit the data (`refine()`
+    with `number_of_refinement_levels`), unless the visitor stopped the run. The visitor is called after
     every step (`energy` is the front change), its `on_topology_change()` hook, when it has one,
     after every merge or split, and its `on_finish()` hook on the final mesh.
   */
@@ -394,13 +445,111 @@ public:
       if(!go_on)
         break;
     }
-    if(!cancelled && !vanished_ && sharpness_ > 0 && !faces(tm_).empty())
-      sharp_edges_ = recover_sharp_features(tm_, CGAL::parameters::sharpness_angle(sharpness_)).sharp_edges;
+    if(!cancelled && !vanished_ && sharpness_ > 0 && !faces(tm_).empty()) {
+      auto sharp = get(CGAL::dynamic_edge_property_t<bool>(), tm_);
+      for(auto e : edges(tm_))
+        put(sharp, e, false);
+      recover_sharp_features(tm_, CGAL::parameters::sharpness_angle(sharpness_).edge_is_constrained_map(sharp));
+      sharp_pairs_.clear();
+      for(auto e : edges(tm_))
+        if(get(sharp, e))
+          sharp_pairs_.emplace_back(source(halfedge(e, tm_), tm_), target(halfedge(e, tm_), tm_));
+    }
+    if(!cancelled && !vanished_ && levels_ > 0 && !faces(tm_).empty())
+      refine(levels_);
+    sharp_edges_ = sharp_pairs_.size();
     internal::visit_finish(visitor, step_report(first, converged_ ? "converged" : (vanished_ ? "vanished" : "stopped")));
     Intelligent_flow_status s = status();
     s.cancelled = cancelled;
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return s;
+  }
+
+  /*!
+    Refines the mesh where it does not fit the data, by up to `levels` levels (the levels of detail
+    of the 2.5D active contour, section 4, done with the toolkit's `refine_faces()`); `run()` calls
+    it with `number_of_refinement_levels` before it recovers the sharp edges.
+
+    The fitting error of a face: with a `fitting_distance` `d`, the RMS of `d` at the barycentres
+    of the four sub-triangles of its midpoint quadrisection (see `fitting_error()`). For a face
+    whose corners lie on the data this is its sag, about `k l^2 / 8` for a curvature `k` across an
+    edge of length `l`: the error is high where the curvature is high for the size of the face, or
+    where the face misses a detail (a corner that the flow rounded off). Without a fitting distance,
+    the sag that the curvature predicts: the largest `l a / 8` over the face's edges, `a` the angle
+    between the vertex normals at the edge's ends. Left as they are: the faces whose error is not
+    finite or above two target edge lengths (where the surface did not reach the data); after the
+    first level, those with a corner that the projection could not bring within the tolerance of
+    the data; and the faces with a corner on a sharp edge that `run()` recovered, or at an edge
+    sharper than the `sharpness_angle` (the planes of the feature shape them, not the data, whose
+    edges the curvature term or the image's resolution rounded).
+
+    Each level:
+    1. the faces whose fitting error is above the `fitting_tolerance` are split 1-to-4 and the
+       refinement is closed red-green (no T-junction); the new vertices go where the modified
+       butterfly rule puts them;
+    2. one round of valence flips and tangential smoothing over the faces around the new vertices
+       and the corners of the refined faces (`relax_mesh_region()`);
+    3. with a fitting distance, the vertices of those faces are projected onto the data along their
+       normals (so that the faces keep their shape): Newton steps on `d(p + t n)`, the derivative by
+       central differences, while `|d|` decreases and `|t|` stays under a target edge length; three
+       rounds, with a round of tangential smoothing between them. The projection is undone at the
+       corners of a face that it turns over, or that it makes intersect another face.
+
+    The faces around a sharp edge keep their planes: their edges are split at the midpoints (the
+    halves of a sharp edge stay sharp), and their vertices are neither smoothed nor projected. A
+    level after which the mesh still intersects itself is undone, and the refinement stops there.
+    The fitting distance is called concurrently with the `Parallel_tag`.
+
+    The refinement is at the end of a run: a later `step()` relaxes the mesh to the
+    `target_edge_length` again where the surface moves.
+
+    \throws std::invalid_argument if `levels` is above 6.
+  */
+  Flow_refinement_report refine(unsigned levels)
+  {
+    if(levels > max_refinement_levels)
+      internal::throw_invalid_argument(where_, "refine: at most 6 levels");
+    Flow_refinement_report report;
+    if(vanished_ || faces(tm_).empty())
+      return report;
+    for(unsigned level = 0;; ++level) {
+      std::vector<face_descriptor> selected;
+      double worst = 0;
+      faces_to_refine(selected, worst, level > 0);
+      if(level == levels || selected.empty()) {
+        report.faces_above_at_end = selected.size();
+        report.max_error_at_end = worst;
+        report.converged = selected.empty();
+        break;
+      }
+      report.faces_above.push_back(selected.size());
+      // a copy to go back to, and the way from the mesh's vertices to the copy's
+      TriangleMesh backup;
+      std::vector<std::pair<vertex_descriptor, vertex_descriptor> > to_backup;
+      CGAL::copy_face_graph(tm_, backup, CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(to_backup)));
+      const std::vector<std::pair<vertex_descriptor, vertex_descriptor> > sharp_before = sharp_pairs_;
+      if(!refine_level(selected)) {
+        CGAL::clear(tm_);
+        std::vector<std::pair<vertex_descriptor, vertex_descriptor> > from_backup;
+        CGAL::copy_face_graph(backup, tm_, CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(from_backup)));
+        vpm_ = get(CGAL::vertex_point, tm_);
+        std::map<vertex_descriptor, vertex_descriptor> in_backup(to_backup.begin(), to_backup.end()),
+          restored(from_backup.begin(), from_backup.end());
+        sharp_pairs_.clear();
+        for(const auto& uv : sharp_before)
+          sharp_pairs_.emplace_back(restored[in_backup[uv.first]], restored[in_backup[uv.second]]);
+        report.undone = true;
+        report.faces_above_at_end = selected.size();
+        report.max_error_at_end = worst;
+        break;
+      }
+      ++report.levels;
+      ++refinement_levels_;
+      refined_faces_ += selected.size();
+    }
+    verts_.assign(vertices(tm_).begin(), vertices(tm_).end());
+    drift_.assign(verts_.size(), 0.0);
+    return report;
   }
 
   /// The state reached so far.
@@ -413,6 +562,8 @@ public:
     s.re_extractions = re_extractions_;
     s.local_re_extractions = local_re_extractions_;
     s.removed_specks = removed_specks_;
+    s.refinement_levels = refinement_levels_;
+    s.refined_faces = refined_faces_;
     s.sharp_edges = sharp_edges_;
     s.time = time_;
     s.last_time_step = last_dt_;
@@ -443,6 +594,7 @@ private:
   // the relaxation's shortest edge, in target edge lengths (also the edge of the nominal time step)
   static constexpr double min_edge_ratio = 0.6;
   static constexpr const char* where_ = "Intelligent_flow_3";
+  static constexpr unsigned max_refinement_levels = 6;
   using Front = Front_point<Geom_traits>;
   using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
 
@@ -453,6 +605,256 @@ private:
   };
 
   static double inf() { return std::numeric_limits<double>::infinity(); }
+
+  // the outward unit normals of the vertices `vs`
+  std::vector<Vector_3> vertex_normals(const std::vector<vertex_descriptor>& vs) const
+  {
+    std::vector<Vector_3> ns(vs.size());
+    internal::parallel_for<ConcurrencyTag>(vs.size(), [&](std::size_t i) {
+      bool boundary = false;
+      ns[i] = internal::one_ring_curvature<Geom_traits>(vs[i], tm_, vpm_, &boundary).normal;
+    }, 256);
+    return ns;
+  }
+
+  // refine(): the faces above the fitting tolerance (`worst`: the largest error measured); after
+  // the first level, not those with a corner that the projection did not bring onto the data
+  void faces_to_refine(std::vector<face_descriptor>& selected, double& worst, bool projected_corners) const
+  {
+    const std::vector<vertex_descriptor> vs(vertices(tm_).begin(), vertices(tm_).end());
+    const std::vector<Vector_3> normals = fitting_distance_ ? std::vector<Vector_3>() : vertex_normals(vs);
+    auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm_);
+    auto on_sharp = get(CGAL::dynamic_vertex_property_t<bool>(), tm_);
+    for(std::size_t i = 0; i < vs.size(); ++i) {
+      put(index, vs[i], i);
+      put(on_sharp, vs[i], false);
+    }
+    for(const auto& uv : sharp_pairs_) {
+      put(on_sharp, uv.first, true);
+      put(on_sharp, uv.second, true);
+    }
+    const std::vector<face_descriptor> fs(faces(tm_).begin(), faces(tm_).end());
+    std::vector<double> error(fs.size());
+    internal::parallel_for<ConcurrencyTag>(fs.size(), [&](std::size_t i) {
+      for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(fs[i], tm_), tm_))
+        if(get(on_sharp, v)) {
+          error[i] = -1; // shaped by the planes of the sharp edge, not by the data
+          return;
+        }
+      if(sharpness_ > 0)
+        for(halfedge_descriptor g : CGAL::halfedges_around_face(halfedge(fs[i], tm_), tm_))
+          if(!is_border(opposite(g, tm_), tm_) && normal_angle(g) > sharpness_) {
+            error[i] = -1; // at a crease that the recovery left
+            return;
+          }
+      if(fitting_distance_) {
+        const Fitting_error e = fitting_error(fs[i], tm_, fitting_distance_);
+        error[i] = std::sqrt(e.variance + e.mean * e.mean);
+        // a corner off the data: the flow stopped away from it (where the data is not a clear
+        // surface), or the projection could not bring it there
+        const double off = projected_corners ? fitting_tolerance_ : 2 * fitting_tolerance_;
+        for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(fs[i], tm_), tm_))
+          if(!(std::abs(fitting_distance_(get(vpm_, v))) <= off))
+            error[i] = -1;
+        return;
+      }
+      double sag = 0;
+      for(auto g : CGAL::halfedges_around_face(halfedge(fs[i], tm_), tm_)) {
+        const Vector_3& na = normals[get(index, source(g, tm_))];
+        const Vector_3& nb = normals[get(index, target(g, tm_))];
+        const double angle = std::atan2(internal::vector_length(CGAL::cross_product(na, nb)), CGAL::to_double(na * nb));
+        sag = (std::max)(sag, edge_length(g) * angle / 8);
+      }
+      error[i] = sag;
+    }, 256);
+    for(std::size_t i = 0; i < fs.size(); ++i) {
+      if(!(error[i] >= 0 && error[i] <= 2 * h_)) // not finite, or the surface did not reach the data there
+        continue;
+      worst = (std::max)(worst, error[i]);
+      if(error[i] > fitting_tolerance_)
+        selected.push_back(fs[i]);
+    }
+  }
+
+  // the angle between the normals of the faces on both sides of `g`, in degrees
+  double normal_angle(halfedge_descriptor g) const
+  {
+    const auto face_normal = [&](halfedge_descriptor k) {
+      const Point_3& a = get(vpm_, source(k, tm_));
+      const Point_3& b = get(vpm_, target(k, tm_));
+      const Point_3& c = get(vpm_, target(next(k, tm_), tm_));
+      return CGAL::cross_product(b - a, c - a);
+    };
+    const Vector_3 n1 = face_normal(g), n2 = face_normal(opposite(g, tm_));
+    return std::atan2(internal::vector_length(CGAL::cross_product(n1, n2)), CGAL::to_double(n1 * n2)) * 180 / CGAL_PI;
+  }
+
+  // `p` moved along the unit vector `n` onto the data: Newton steps on the fitting distance (see refine())
+  Point_3 projected(const Point_3& p, const Vector_3& n) const
+  {
+    double t = 0, d = fitting_distance_(p);
+    if(!std::isfinite(d))
+      return p;
+    const double e = 0.05 * h_;
+    for(int iteration = 0; iteration < 6 && std::abs(d) > 1e-4 * h_; ++iteration) {
+      const double slope = (fitting_distance_(p + (t + e) * n) - fitting_distance_(p + (t - e) * n)) / (2 * e);
+      if(!(std::abs(slope) > 1e-3) || !std::isfinite(slope))
+        break;
+      const double u = t - d / slope;
+      const double du = fitting_distance_(clamped(p + u * n));
+      if(!(std::abs(du) < std::abs(d)) || std::abs(u) > 0.5 * h_)
+        break;
+      t = u;
+      d = du;
+    }
+    // only onto the data: where the iterations do not reach it (no data within half an edge along
+    // the normal, a distance that is not a distance there), the vertex stays
+    return std::abs(d) <= 0.1 * fitting_tolerance_ ? clamped(p + t * n) : p;
+  }
+
+  // the vertices of the faces around the vertices `vs`
+  std::vector<vertex_descriptor> vertices_of_faces_around(const std::vector<vertex_descriptor>& vs) const
+  {
+    auto seen = get(CGAL::dynamic_vertex_property_t<bool>(), tm_);
+    std::vector<vertex_descriptor> out;
+    for(vertex_descriptor v : vs)
+      for(vertex_descriptor u : CGAL::vertices_around_target(halfedge(v, tm_), tm_))
+        for(vertex_descriptor w : {u, v})
+          if(!get(seen, w)) {
+            put(seen, w, true);
+            out.push_back(w);
+          }
+    return out;
+  }
+
+  // one level of refine() on the `selected` faces; the faces with a corner on a sharp edge (of
+  // sharp_pairs_) keep their planes: their edges are split at the midpoints, and their vertices are
+  // neither smoothed nor projected. False when the level made the mesh intersect itself (the caller
+  // restores the mesh).
+  bool refine_level(const std::vector<face_descriptor>& selected)
+  {
+    using Pair = std::pair<vertex_descriptor, vertex_descriptor>;
+    const auto sorted = [](vertex_descriptor a, vertex_descriptor b) { return a < b ? Pair(a, b) : Pair(b, a); };
+    auto straight = get(CGAL::dynamic_edge_property_t<bool>(), tm_);
+    auto fixed = get(CGAL::dynamic_vertex_property_t<bool>(), tm_);
+    for(auto e : edges(tm_))
+      put(straight, e, false);
+    for(auto v : vertices(tm_))
+      put(fixed, v, false);
+    std::set<Pair> sharp, straight_pairs;
+    for(const auto& uv : sharp_pairs_) {
+      sharp.insert(sorted(uv.first, uv.second));
+      for(vertex_descriptor s : {uv.first, uv.second})
+        for(halfedge_descriptor g : CGAL::halfedges_around_target(halfedge(s, tm_), tm_))
+          for(halfedge_descriptor k : {g, opposite(g, tm_)})
+            if(!is_border(k, tm_))
+              for(halfedge_descriptor fe : CGAL::halfedges_around_face(k, tm_)) {
+                put(straight, edge(fe, tm_), true);
+                straight_pairs.insert(sorted(source(fe, tm_), target(fe, tm_)));
+                put(fixed, source(fe, tm_), true);
+              }
+    }
+    auto seen = get(CGAL::dynamic_vertex_property_t<bool>(), tm_);
+    std::vector<vertex_descriptor> touched;
+    for(face_descriptor f : selected)
+      for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm_), tm_))
+        if(!get(seen, v)) {
+          put(seen, v, true);
+          touched.push_back(v);
+        }
+    std::vector<Pair> halves;
+    std::set<Pair> split_sharp;
+    auto on_split = [&](vertex_descriptor v, vertex_descriptor a, vertex_descriptor b) {
+      touched.push_back(v);
+      if(straight_pairs.count(sorted(a, b)) != 0)
+        put(fixed, v, true);
+      if(sharp.count(sorted(a, b)) != 0) {
+        split_sharp.insert(sorted(a, b));
+        halves.emplace_back(a, v);
+        halves.emplace_back(v, b);
+      }
+    };
+    refine_faces(tm_, selected,
+                 parameters::refinement_rule(Refinement_rule::BUTTERFLY,
+                 parameters::edge_split_visitor(std::ref(on_split), CGAL::parameters::edge_is_constrained_map(straight))));
+    std::vector<Pair> kept;
+    for(const auto& uv : sharp_pairs_)
+      if(split_sharp.count(sorted(uv.first, uv.second)) == 0)
+        kept.push_back(uv);
+    kept.insert(kept.end(), halves.begin(), halves.end());
+    sharp_pairs_.swap(kept);
+    std::vector<face_descriptor> region;
+    {
+      auto in_region = get(CGAL::dynamic_face_property_t<bool>(), tm_);
+      for(vertex_descriptor v : touched)
+        for(face_descriptor f : CGAL::faces_around_target(halfedge(v, tm_), tm_))
+          if(f != boost::graph_traits<TriangleMesh>::null_face() && !get(in_region, f)) {
+            put(in_region, f, true);
+            region.push_back(f);
+          }
+    }
+    const auto relax_region = [&](bool flip) {
+      relax_mesh_region(tm_, region,
+                        CGAL::parameters::do_flip(flip).number_of_relaxation_steps(1u).edge_is_constrained_map(straight)
+                                         .vertex_is_constrained_map(fixed));
+    };
+    relax_region(true);
+    if(!fitting_distance_)
+      return !CGAL::Polygon_mesh_processing::does_self_intersect<ConcurrencyTag>(tm_);
+
+    // the projection onto the data, along the vertex normals so that the faces keep their shape,
+    // with tangential smoothing between the rounds; undone at the vertices of the faces that it
+    // turns over or makes intersect others
+    std::vector<vertex_descriptor> moved;
+    for(vertex_descriptor v : vertices_of_faces_around(touched))
+      if(!get(fixed, v))
+        moved.push_back(v);
+    auto before = get(CGAL::dynamic_vertex_property_t<Point_3>(), tm_);
+    for(vertex_descriptor v : vertices(tm_))
+      put(before, v, get(vpm_, v));
+    std::vector<Point_3> ps(moved.size());
+    for(int round = 0; round < 3; ++round) {
+      const std::vector<Vector_3> ns = vertex_normals(moved);
+      internal::parallel_for<ConcurrencyTag>(moved.size(), [&](std::size_t i) { ps[i] = projected(get(vpm_, moved[i]), ns[i]); }, 64);
+      for(std::size_t i = 0; i < moved.size(); ++i)
+        put(vpm_, moved[i], ps[i]);
+      if(round < 2)
+        relax_region(false); // no flip: the faces stay those of `before`
+    }
+    const auto normal = [&](face_descriptor f, auto point) {
+      const halfedge_descriptor g = halfedge(f, tm_);
+      const Point_3 a = point(source(g, tm_)), b = point(target(g, tm_)), c = point(target(next(g, tm_), tm_));
+      return CGAL::cross_product(b - a, c - a);
+    };
+    const auto undo = [&](face_descriptor f) {
+      for(vertex_descriptor u : CGAL::vertices_around_face(halfedge(f, tm_), tm_))
+        put(vpm_, u, get(before, u));
+    };
+    for(int round = 0; round < 4; ++round) {
+      bool folded = false;
+      for(vertex_descriptor v : moved)
+        for(face_descriptor f : CGAL::faces_around_target(halfedge(v, tm_), tm_))
+          if(f != boost::graph_traits<TriangleMesh>::null_face() &&
+             !(CGAL::to_double(normal(f, [&](vertex_descriptor u) { return get(vpm_, u); }) *
+                               normal(f, [&](vertex_descriptor u) { return get(before, u); })) > 0)) {
+            undo(f);
+            folded = true;
+          }
+      if(!folded)
+        break;
+    }
+    for(int round = 0; round < 3; ++round) {
+      std::vector<std::pair<face_descriptor, face_descriptor> > pairs;
+      CGAL::Polygon_mesh_processing::self_intersections<ConcurrencyTag>(tm_, std::back_inserter(pairs));
+      if(pairs.empty())
+        return true;
+      for(const auto& fg : pairs) {
+        undo(fg.first);
+        undo(fg.second);
+      }
+    }
+    return !CGAL::Polygon_mesh_processing::does_self_intersect<ConcurrencyTag>(tm_);
+  }
 
   double edge_length(halfedge_descriptor hd) const
   {
@@ -489,9 +891,11 @@ private:
       normal_[i] = c.normal;
       speed_value_[i] = CGAL::to_double(speed_(q));
       // the rate of change of F along the normal (an explicit step overshoots the surface where
-      // F = 0 when dt |dF/dn| > 1, and oscillates about it when above 2)
+      // F = 0 when dt |dF/dn| > 1, and oscillates about it when above 2), by central differences
+      // over a twentieth of an edge: a speed may change over much less than an edge (an image's
+      // edge seen by a coarse mesh)
       {
-        const double e = 0.25 * h_;
+        const double e = 0.05 * h_;
         Front a = q, b = q;
         a.position = q.position + e * c.normal;
         b.position = q.position - e * c.normal;
@@ -555,18 +959,18 @@ private:
     // whose speed vanishes everywhere does not take an unbounded step
     // the bound for an edge length l, and the nominal step: the bound for the shortest edge that
     // the relaxation keeps
+    // (without the bound of the speed's rate of change, which a few vertices near where F vanishes
+    // set, so that a surface slowed down by it does not pass for stationary)
     auto bound = [&](double length) {
       double t = cfl_ * h_ / reference_speed_;
       if(max_f > 0)
         t = (std::min)(t, cfl_ * length / max_f);
       if(max_b > 0)
         t = (std::min)(t, cfl_ * length * length / max_b);
-      if(max_k > 0)
-        t = (std::min)(t, 0.5 / max_k);
       return t;
     };
     nominal_dt_ = bound(min_edge_ratio * h_);
-    return bound(l);
+    return max_k > 0 ? (std::min)(bound(l), 1 / max_k) : bound(l);
   }
 
   // The positions after a semi-implicit step: (I - dt B L) p' = p + dt (F - b H) n, where
@@ -1243,11 +1647,7 @@ private:
       vs.assign(vertices(tm_).begin(), vertices(tm_).end());
     }
     auto normals = get(CGAL::dynamic_vertex_property_t<Vector_3>(), tm_);
-    std::vector<Vector_3> ns(vs.size());
-    internal::parallel_for<ConcurrencyTag>(vs.size(), [&](std::size_t i) {
-      bool boundary = false;
-      ns[i] = internal::one_ring_curvature<Geom_traits>(vs[i], tm_, vpm_, &boundary).normal;
-    }, 256);
+    const std::vector<Vector_3> ns = vertex_normals(vs);
     for(std::size_t i = 0; i < vs.size(); ++i)
       put(normals, vs[i], ns[i]);
     auto on_split = [&](vertex_descriptor v, vertex_descriptor a, vertex_descriptor b) {
@@ -1290,6 +1690,12 @@ private:
   Vertex_point_map vpm_;
   SpeedFunction speed_;
   double h_ = 1, delta_ = 1.5, cfl_ = 0.25, fixed_dt_ = 0, tolerance_ = 1e-3, sharpness_ = 40;
+  Distance fitting_distance_;
+  double fitting_tolerance_ = 0.1;
+  unsigned levels_ = 0;
+  std::size_t refinement_levels_ = 0, refined_faces_ = 0;
+  // the sharp edges recovered at the end of run() (kept by refine(); a step forgets them)
+  std::vector<std::pair<vertex_descriptor, vertex_descriptor> > sharp_pairs_;
   std::size_t max_iterations_ = 10000;
   bool topology_ = true, semi_implicit_ = false;
   unsigned smoothing_ = 1;

@@ -39,6 +39,8 @@ CGAL_DS_NAMED_PARAMETER_TAG(topology_changes_t, topology_changes)
 CGAL_DS_NAMED_PARAMETER_TAG(domain_t, domain)
 CGAL_DS_NAMED_PARAMETER_TAG(semi_implicit_t, semi_implicit)
 CGAL_DS_NAMED_PARAMETER_TAG(maximum_length_after_collapse_t, maximum_length_after_collapse)
+CGAL_DS_NAMED_PARAMETER_TAG(fitting_distance_t, fitting_distance)
+CGAL_DS_NAMED_PARAMETER_TAG(fitting_tolerance_t, fitting_tolerance)
 #undef CGAL_DS_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -71,11 +73,12 @@ CGAL_DS_NAMED_PARAMETER_TAG(maximum_length_after_collapse_t, maximum_length_afte
   | `velocity(v)`, `time_step(dt)`, `speed_function(F)` | the speed of a growing front and its explicit time step | `Tangential_flow_reconstruction_3`, `Intelligent_flow_3` (`time_step`) |
   | `target_edge_length(l)`, `collision_distance(d)`, `visited_distance(d)` | the resolution of a reconstruction, how close fronts meet, how close a point is flowed over | `Tangential_flow_reconstruction_3`, `Intelligent_flow_3` (the first two) |
   | `maximum_gap_size(d)` | gaps of the sampling up to this wide are bridged; wider ones are holes and borders of an open surface | `Tangential_flow_reconstruction_3` |
-  | `number_of_seeds(n)`, `number_of_refinement_levels(n)` | seeds growing at once; levels of detail after the initial shape | `Tangential_flow_reconstruction_3` |
+  | `number_of_seeds(n)`, `number_of_refinement_levels(n)` | seeds growing at once; levels of detail after the initial shape | `Tangential_flow_reconstruction_3`, `Intelligent_flow_3` (the second) |
   | `spatial_scheme(s)`, `narrow_band_width(w)` | the upwind scheme of a level set and the half width of its narrow band, in cells | `Level_set_2`, `Level_set_3` |
   | `cfl_number(c)`, `convergence_tolerance(t)` | the fraction of the stable time step taken; the front change (RMS, in cells per step) under which a level set is stationary | `Level_set_2`, `Level_set_3`, `Intelligent_flow_3` |
   | `topology_changes(b)`, `domain(box)` | whether colliding fronts merge and thin parts split; the box that a front cannot leave | `Intelligent_flow_3` |
   | `semi_implicit(b)` | whether the curvature term is integrated implicitly (backward Euler), which lifts its time-step bound | `Intelligent_flow_3` |
+  | `fitting_distance(d)`, `fitting_tolerance(t)` | the signed distance to the data that the final refinement fits; the RMS distance of a face above which it is refined | `Intelligent_flow_3` |
 */
 namespace parameters {
 
@@ -129,6 +132,8 @@ CGAL_DS_NAMED_PARAMETER(topology_changes_t, topology_changes)
 CGAL_DS_NAMED_PARAMETER(domain_t, domain)
 CGAL_DS_NAMED_PARAMETER(semi_implicit_t, semi_implicit)
 CGAL_DS_NAMED_PARAMETER(maximum_length_after_collapse_t, maximum_length_after_collapse)
+CGAL_DS_NAMED_PARAMETER(fitting_distance_t, fitting_distance)
+CGAL_DS_NAMED_PARAMETER(fitting_tolerance_t, fitting_tolerance)
 /// \endcond
 
 } // namespace parameters

@@ -10,6 +10,7 @@
 #include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "test_helpers.h"
 #include "test_shapes.h"
@@ -67,12 +68,14 @@ struct Flow_result
 };
 
 Flow_result flow_on_image(Mesh& m, const Image& image, const ds_test::Sdf& sdf, double sharpness_angle = 40,
-                          bool semi_implicit = false)
+                          bool semi_implicit = false, unsigned refinement_levels = 0)
 {
   Checking_visitor check(&m);
+  const auto distance = [&](const P3& p) { return image.iso_surface_distance(p, 0.5); };
   DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
     m, image_speed(image),
-    DSP::target_edge_length(1.0, DSP::domain(image.bbox(), DSP::semi_implicit(semi_implicit))).sharpness_angle(sharpness_angle));
+    DSP::target_edge_length(1.0, DSP::domain(image.bbox(), DSP::semi_implicit(semi_implicit,
+    DSP::fitting_distance(distance, DSP::number_of_refinement_levels(refinement_levels))))).sharpness_angle(sharpness_angle));
   Flow_result r;
   r.status = flow.run(check);
   r.bad_steps = check.bad;
@@ -197,11 +200,13 @@ TEST_CASE("a seed in a cube image ends as a cube with sharp edges", "[intelligen
   const double c = 19.7, a = 12.3; // faces off the voxel planes
   const auto sdf = ds_test::box_sdf(c, c, c, a);
   const Image image = ds_test::shape_image<K>(sdf, 40);
-  for(const double angle : {40.0, 0.0}) {
+  // 40 degrees, then with the refinement that fits the image (which leaves the sharp edges alone), then 0 degrees
+  for(const auto& [angle, levels] : {std::make_pair(40.0, 0u), std::make_pair(40.0, 2u), std::make_pair(0.0, 0u)}) {
+    INFO("sharpness angle " << angle << ", refinement levels " << levels);
     Mesh m;
     for(const auto& b : DS::automatic_seed_spheres(image, 0.5, std::numeric_limits<double>::infinity()))
       DS::add_seed_sphere(m, b.center(), std::sqrt(b.squared_radius()), 1);
-    const Flow_result f = flow_on_image(m, image, sdf, angle);
+    const Flow_result f = flow_on_image(m, image, sdf, angle, false, levels);
     check_surface(f, 1, 0);
     const double coverage = ds_test::cube_sharp_edge_coverage(m, c, a);
     if(angle > 0) {
@@ -214,6 +219,141 @@ TEST_CASE("a seed in a cube image ends as a cube with sharp edges", "[intelligen
       CHECK(coverage < 0.1);
     }
   }
+}
+
+namespace {
+
+// the distances of the face centroids to the true surface, where `where(centroid)` holds
+std::vector<double> centroid_distances(const Mesh& m, const ds_test::Sdf& sdf, const std::function<bool(const P3&)>& where)
+{
+  std::vector<double> out;
+  for(auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    const P3 c = CGAL::centroid(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h))));
+    if(where(c))
+      out.push_back(std::abs(sdf(c.x(), c.y(), c.z())));
+  }
+  return out;
+}
+
+double maximum(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
+
+// the points of `m` where `where(p)` holds, sorted
+std::vector<P3> points_where(const Mesh& m, const std::function<bool(const P3&)>& where)
+{
+  std::vector<P3> out;
+  for(auto v : m.vertices())
+    if(where(m.point(v)))
+      out.push_back(m.point(v));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+} // namespace
+
+TEST_CASE("with a fitting distance, the faces that miss the image's surface are refined onto it and the rest is kept", "[intelligent_flow]")
+{
+  // a dumbbell on a coarse mesh (edges of 2 voxels): most faces are within 0.1 voxel of the image's
+  // surface, some are farther than the tolerance of 0.2 (where the neck meets the balls)
+  const double c = 31.7;
+  const auto sdf = ds_test::union_sdf(ds_test::union_sdf(ds_test::ball_sdf(c - 16, c, c, 11), ds_test::ball_sdf(c + 16, c, c, 11)),
+                                      ds_test::rod_sdf(c - 16, c + 16, c, c, 4));
+  const Image image = ds_test::shape_image<K>(sdf, 64);
+  const auto distance = [&](const P3& p) { return image.iso_surface_distance(p, 0.5); };
+  const double tolerance = 0.2;
+  auto run = [&](unsigned levels, Mesh& m) {
+    for(const auto& b : DS::automatic_seed_spheres(image, 0.5, std::numeric_limits<double>::infinity()))
+      DS::add_seed_sphere(m, b.center(), std::sqrt(b.squared_radius()), 2);
+    Checking_visitor check(&m);
+    DS::Intelligent_flow_3<Mesh, decltype(image_speed(image))> flow(
+      m, image_speed(image),
+      DSP::target_edge_length(2.0, DSP::domain(image.bbox(), DSP::fitting_distance(distance,
+      DSP::fitting_tolerance(tolerance, DSP::number_of_refinement_levels(levels))))));
+    const DS::Intelligent_flow_status s = flow.run(check);
+    INFO(check.first_bad);
+    CHECK(check.bad == 0);
+    CHECK(s.converged);
+    const DS::Mesh_topology t = DS::mesh_topology(m);
+    CHECK(t.components == 1);
+    CHECK(t.genus == 0);
+    return s;
+  };
+  Mesh coarse, refined;
+  const auto s0 = run(0, coarse);
+  const auto s2 = run(2, refined);
+  CHECK(s0.refinement_levels == 0);
+  CHECK(s0.refined_faces == 0);
+  CHECK(s2.refinement_levels >= 1);
+  CHECK(s2.refined_faces > 0);
+  CHECK(refined.number_of_faces() > coarse.number_of_faces());
+  // the faces above the tolerance (the fitting error of refine(): the RMS distance at the centroids of a quadrisection)
+  const auto above = [&](const Mesh& m) {
+    std::size_t n = 0;
+    for(auto f : m.faces()) {
+      const DS::Fitting_error e = DS::fitting_error(f, m, distance);
+      n += std::sqrt(e.variance + e.mean * e.mean) > tolerance ? 1 : 0;
+    }
+    return n;
+  };
+  INFO(above(coarse) << " faces above the tolerance before, " << above(refined) << " after");
+  CHECK(above(coarse) > 20);
+  CHECK(above(refined) < above(coarse) / 4);
+  const auto everywhere = [](const P3&) { return true; };
+  CHECK(maximum(centroid_distances(refined, sdf, everywhere)) < maximum(centroid_distances(coarse, sdf, everywhere)));
+  // the vertices more than four rings away from the faces above the tolerance are kept
+  auto near = coarse.add_property_map<Mesh::Vertex_index, bool>("v:near", false).first;
+  for(auto f : coarse.faces()) {
+    const DS::Fitting_error e = DS::fitting_error(f, coarse, distance);
+    if(std::sqrt(e.variance + e.mean * e.mean) > tolerance)
+      for(auto v : coarse.vertices_around_face(coarse.halfedge(f)))
+        near[v] = true;
+  }
+  for(int ring = 0; ring < 4; ++ring) {
+    std::vector<Mesh::Vertex_index> next;
+    for(auto v : coarse.vertices())
+      if(near[v])
+        for(auto u : coarse.vertices_around_target(coarse.halfedge(v)))
+          next.push_back(u);
+    for(auto u : next)
+      near[u] = true;
+  }
+  std::vector<P3> far, refined_points(refined.points().begin(), refined.points().end());
+  for(auto v : coarse.vertices())
+    if(!near[v])
+      far.push_back(coarse.point(v));
+  std::sort(refined_points.begin(), refined_points.end());
+  INFO(far.size() << " of " << coarse.number_of_vertices() << " vertices far from the faces above the tolerance");
+  CHECK(far.size() > coarse.number_of_vertices() / 10);
+  CHECK(std::all_of(far.begin(), far.end(), [&](const P3& p) { return std::binary_search(refined_points.begin(), refined_points.end(), p); }));
+}
+
+TEST_CASE("without a fitting distance, refine() refines where the curvature is high: along the edges of a box, not on its sides", "[intelligent_flow]")
+{
+  Mesh m;
+  DS::add_seed_box(m, CGAL::Bbox_3(0, 0, 0, 10, 10, 10), 1.0);
+  // the middle of the sides, more than 4 edges from the box's edges
+  const auto middle = [](const P3& p) {
+    int inside = 0;
+    for(int i = 0; i < 3; ++i)
+      inside += (p[i] > 4 && p[i] < 6) ? 1 : 0;
+    return inside == 2;
+  };
+  const std::vector<P3> kept = points_where(m, middle);
+  const std::size_t faces = m.number_of_faces();
+  DS::Intelligent_flow_3<Mesh, DS::Constant_speed> flow(m, DS::Constant_speed(0), DSP::target_edge_length(1.0));
+  const DS::Flow_refinement_report r = flow.refine(2);
+  CHECK(r.levels >= 1);
+  REQUIRE(!r.faces_above.empty());
+  CHECK(r.faces_above.front() > 0);
+  CHECK(!r.undone);
+  CHECK(m.number_of_faces() > faces);
+  CHECK(!kept.empty());
+  CHECK(points_where(m, middle) == kept);
+  CHECK(CGAL::is_valid_polygon_mesh(m));
+  CHECK(CGAL::is_closed(m));
+  CHECK(!PMP::does_self_intersect(m));
+  CHECK(flow.status().refinement_levels == r.levels);
+  CHECK_THROWS_WITH(flow.refine(7), Catch::Contains("at most 6"));
 }
 
 TEST_CASE("the intelligent flow gives clear errors on bad input and leaves the mesh as it was", "[intelligent_flow]")
@@ -244,6 +384,10 @@ TEST_CASE("the intelligent flow gives clear errors on bad input and leaves the m
                     Catch::Contains("target_edge_length"));
   CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(seed, image_speed(image), CGAL::parameters::sharpness_angle(5))),
                     Catch::Contains("sharpness_angle"));
+  CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(seed, image_speed(image), DSP::fitting_tolerance(-0.1))),
+                    Catch::Contains("fitting_tolerance"));
+  CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, Speed>(seed, image_speed(image), DSP::number_of_refinement_levels(7u))),
+                    Catch::Contains("number_of_refinement_levels"));
   {
     auto no_terms = [](const DS::Front_point<K>& q) { return q.curvature; };
     CHECK_THROWS_WITH((DS::Intelligent_flow_3<Mesh, decltype(no_terms)>(seed, no_terms, DSP::semi_implicit(true))),
