@@ -13,19 +13,22 @@
 //   cube        a cube of half side 16
 //   skull       CGAL's skull_2.9.inr at iso 2.9 (64^3 voxels of 3.9 mm)
 //   liver       CGAL's liver.inr.gz at iso 127 (438 x 353 x 165 voxels), target edge 2 voxels, the
-//               peers' facet distance 0.5 voxel; not in the default list (the flow takes about 4
-//               minutes there), and to be run with
+//               peers' facet distance 0.5 voxel, the flow not refined (the iso-surface of a
+//               segmented image is a staircase, which the flow's smooth surface is better without);
+//               not in the default list (the flow takes about 4 minutes there), and to be run with
 //               --methods mesh_3,intelligent_flow: the Surface_mesher ran out of this machine's
 //               24 GB there (at 0.1 and at 0.5 voxel: it resolves the staircase of the segmented
 //               image)
 // The flow runs as segment_image_surface does by default (velocity 1 voxel per unit time, ramp width
 // an eighth of the intensity range, sigma 1 voxel, lambda a tenth of the range per voxel, stationary
-// under 0.01 target edge per step). Figures, per method:
+// under 0.01 target edge per step, then refined where a face is farther from the iso-surface than
+// the peers' facet distance, up to 2 levels). Figures, per method:
 //   seconds           the meshing alone (the flow: seeds, the run; the peers: the domain and the mesher)
 //   faces             triangles of the surface
 //   mean_dist, max_dist  over the vertices, in voxels: to the true surface (|sdf|) for the generated
 //                     shapes; for the CGAL images, to the first method's surface (the Surface_mesher's
 //                     by default: its vertices are on the iso-surface, so its own row is 0)
+//   face_mean, face_max  the same over the face centroids (where a coarse mesh misses the surface)
 //   small_angles      the fraction of triangles with an angle below 20 degrees
 //   components, genus of the surface (expected for the generated shapes: 1/0, 1/1, 2/0, 1/0, 1/0)
 //   sharp_edges       the cube: the fraction of the middle 80% of its 12 edges along which the mesh has
@@ -56,6 +59,7 @@
 #include <CGAL/make_mesh_3.h>
 #include <CGAL/make_surface_mesh.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -79,6 +83,7 @@ struct Case
   ds_test::Sdf sdf; // empty for the CGAL images
   std::string file;
   double facet_distance = 0.1; // the peers' facet distance bound, in voxels
+  unsigned refinement_levels = 2; // of the flow's refinement that fits the iso-surface
 };
 
 // the center of the generated shapes (off the voxel grid), and the cube's half side
@@ -96,7 +101,7 @@ std::vector<Case> all_cases()
                         ds_test::rod_sdf(c - 16, c + 16, c, c, 4)), ""},
     {"cube", 0.5, 1, ds_test::box_sdf(c, c, c, cube_half_side), ""},
     {"skull", 2.9, 1, nullptr, "images/skull_2.9.inr"},
-    {"liver", 127, 2, nullptr, "images/liver.inr.gz", 0.5},
+    {"liver", 127, 2, nullptr, "images/liver.inr.gz", 0.5, 0},
   };
 }
 
@@ -119,7 +124,7 @@ struct Row
   Mesh mesh;
 };
 
-Row run_flow(const Image& image, const Case& c, double voxel)
+Row run_flow(const Image& image, const Case& c, double voxel, double fitting_tolerance, unsigned refinement_levels)
 {
   Row r{"intelligent_flow", 0, Mesh()};
   const double t0 = ds_bench::now_seconds();
@@ -127,9 +132,13 @@ Row run_flow(const Image& image, const Case& c, double voxel)
   for(const auto& b : DS::automatic_seed_spheres(image, c.iso, std::numeric_limits<double>::infinity()))
     DS::add_seed_sphere(r.mesh, b.center(), std::sqrt(b.squared_radius()), h);
   const auto speed = DS::make_image_surface_speed(image, c.iso, voxel, voxel); // the example's defaults
+  const auto distance = [&](const Point& p) { return image.iso_surface_distance(p, c.iso); };
   DS::Intelligent_flow_3<Mesh, std::decay_t<decltype(speed)> > flow(r.mesh, speed,
                                                                      DS::parameters::target_edge_length(h, DS::parameters::domain(image.bbox(),
-                                                                     DS::parameters::convergence_tolerance(0.01))));
+                                                                     DS::parameters::convergence_tolerance(0.01,
+                                                                     DS::parameters::fitting_distance(distance,
+                                                                     DS::parameters::fitting_tolerance(fitting_tolerance * voxel,
+                                                                     DS::parameters::number_of_refinement_levels(refinement_levels)))))));
   flow.run();
   r.seconds = ds_bench::now_seconds() - t0;
   r.mesh.collect_garbage();
@@ -195,6 +204,8 @@ int main(int argc, char** argv)
                               {{"cases", "a,b,...", "the cases (ball,torus,two_balls,dumbbell,cube,skull,liver)",
                                 "ball,torus,two_balls,dumbbell,cube,skull"},
                                {"edge-length", "E", "the target edge length of the generated cases, in voxels", "1"},
+                               {"fitting-tolerance", "T", "the flow's final refinement: faces farther than T voxels (RMS) from the iso-surface are refined (default: the peers' facet distance of the case)", ""},
+                               {"refinement-levels", "N", "the flow's final refinement: at most N levels (0: none; default: 2, the liver 0)", ""},
                                {"csv", "FILE", "also write the table as CSV", ""},
                                {"meshes", "DIR", "also write each surface as DIR/<case>_<method>.off", ""},
                                {"methods", "a,b,...", "the methods (surface_mesher,mesh_3,intelligent_flow); the first is the reference of the distances to CGAL's images and of time_ratio",
@@ -218,7 +229,7 @@ int main(int argc, char** argv)
       if(cases.back().sdf)
         cases.back().edge = cl.get_as<double>("edge-length");
     }
-    ds_bench::Table table({"case", "method", "seconds", "faces", "mean_dist", "max_dist", "small_angles", "components",
+    ds_bench::Table table({"case", "method", "seconds", "faces", "mean_dist", "max_dist", "face_mean", "face_max", "small_angles", "components",
                            "genus", "sharp_edges", "time_ratio"});
     for(const Case& c : cases) {
       std::cerr << "== " << c.name << '\n';
@@ -232,7 +243,8 @@ int main(int argc, char** argv)
         else if(method == "mesh_3")
           rows.push_back(run_mesh_3(cgal_image, c, voxel));
         else
-          rows.push_back(run_flow(image, c, voxel));
+          rows.push_back(run_flow(image, c, voxel, cl.get("fitting-tolerance").empty() ? c.facet_distance : cl.get_as<double>("fitting-tolerance"),
+                                  cl.get("refinement-levels").empty() ? c.refinement_levels : cl.get_as<unsigned>("refinement-levels")));
       }
       for(const Row& r : rows) {
         const std::vector<Point> vertices(r.mesh.points().begin(), r.mesh.points().end());
@@ -241,9 +253,20 @@ int main(int argc, char** argv)
         const ds_bench::Distance_stats e =
           c.sdf ? ds_bench::distance_stats(vertices, [&](const Point& p) { return std::abs(c.sdf(p.x(), p.y(), p.z())); })
                 : ds_bench::distances_to_mesh(vertices, rows.front().mesh);
+        // the face centroids, likewise
+        std::vector<Point> centroids;
+        for(auto f : faces(r.mesh)) {
+          const auto hd = halfedge(f, r.mesh);
+          centroids.push_back(CGAL::centroid(r.mesh.point(source(hd, r.mesh)), r.mesh.point(target(hd, r.mesh)),
+                                             r.mesh.point(target(next(hd, r.mesh), r.mesh))));
+        }
+        const ds_bench::Distance_stats fe =
+          c.sdf ? ds_bench::distance_stats(centroids, [&](const Point& p) { return std::abs(c.sdf(p.x(), p.y(), p.z())); })
+                : ds_bench::distances_to_mesh(centroids, rows.front().mesh);
         const DS::Mesh_topology t = DS::mesh_topology(r.mesh);
         table.add(c.name, r.method, ds_bench::fixed(r.seconds, 3), t.faces,
-                  ds_bench::fixed(e.mean / voxel, 3), ds_bench::fixed(e.max / voxel, 3), ds_bench::fixed(ds_bench::fraction_of_small_angles(r.mesh, 20), 4),
+                  ds_bench::fixed(e.mean / voxel, 3), ds_bench::fixed(e.max / voxel, 3),
+                  ds_bench::fixed(fe.mean / voxel, 3), ds_bench::fixed(fe.max / voxel, 3), ds_bench::fixed(ds_bench::fraction_of_small_angles(r.mesh, 20), 4),
                   t.components, t.genus,
                   c.name == "cube" ? ds_bench::fixed(ds_test::cube_sharp_edge_coverage(r.mesh, shape_center, cube_half_side), 3) : std::string("-"),
                   ds_bench::fixed(r.seconds / rows.front().seconds, 2));

@@ -6,13 +6,16 @@
 //
 //   segment_image_surface [in.inr|.inr.gz] [out.off] [--iso VALUE] [--seed x,y,z]... [--sigma S]
 //                         [--velocity V] [--lambda L] [--width W] [--edge-length E] [--shrink]
-//                         [--iterations N] [--tolerance T] [--sharp-angle DEG] [--semi-implicit]
-//                         [--threads N]
+//                         [--iterations N] [--tolerance T] [--fitting-tolerance T]
+//                         [--refinement-levels N] [--sharp-angle DEG] [--semi-implicit] [--threads N]
 //
 // Seeds are points in world units, each the center of a small ball; without seeds, one ball goes in
 // each connected region of voxels above the iso-value (automatic seeds). Default: CGAL's
-// skull_2.9.inr at iso-value 2.9. At the end, the edges where flat parts of the surface meet at more
-// than DEG degrees are made sharp again (recover_sharp_features(); the curvature term rounds them).
+// skull_2.9.inr at iso-value 2.9. At the end, the faces farther than the fitting tolerance from the
+// iso-surface (RMS over the face) are refined and their vertices projected onto it, up to N levels
+// (Intelligent_flow_3::refine(), with Image_field_3::iso_surface_distance), and the edges where flat
+// parts of the surface meet at more than DEG degrees are made sharp again (recover_sharp_features();
+// the curvature term rounds them).
 #include "example_support.h"
 
 #include <DeformableSurface/image_field_3.h>
@@ -61,6 +64,8 @@ int main(int argc, char** argv)
      {"shrink", "", "start from a box around the image and shrink onto the surface, instead of seeds", ""},
      {"iterations", "N", "the most steps", "10000"},
      {"tolerance", "T", "stationary when the vertices move less than T target edges per step (RMS)", "0.01"},
+     {"fitting-tolerance", "T", "at the end, refine the faces farther than T voxels (RMS) from the iso-surface", "0.1"},
+     {"refinement-levels", "N", "the most levels of that refinement (0: none)", "2"},
      {"sharp-angle", "DEG", "recover the sharp edges of more than DEG degrees at the end (0: none)", "40"},
      {"semi-implicit", "", "integrate the curvature term implicitly (no curvature bound on the time step)", ""},
      {"threads", "N", "threads (1: sequential; 0: all cores)", "0"}});
@@ -76,9 +81,11 @@ int main(int argc, char** argv)
     const unsigned iterations = cl.get_as<unsigned>("iterations");
     const double tolerance = cl.get_as<double>("tolerance");
     const double sharpness = cl.get_as<double>("sharp-angle");
+    const double fitting = cl.get_as<double>("fitting-tolerance");
+    const unsigned levels = cl.get_as<unsigned>("refinement-levels");
     const ds_example::Thread_limit limit(cl.get_as<int>("threads"));
-    if(!(edge > 0) || !(sigma > 0) || !(lambda >= 0) || !(width >= 0))
-      throw std::invalid_argument("--edge-length and --sigma must be positive, --lambda and --width not negative");
+    if(!(edge > 0) || !(sigma > 0) || !(lambda >= 0) || !(width >= 0) || !(fitting > 0))
+      throw std::invalid_argument("--edge-length, --sigma and --fitting-tolerance must be positive, --lambda and --width not negative");
 
     const Image image = Image::read(input);
     const auto& d = image.dimensions();
@@ -121,7 +128,10 @@ int main(int argc, char** argv)
     DS::Progress_bar_visitor progress(std::cerr, "intelligent flow");
     const auto np = DS::parameters::target_edge_length(h, DS::parameters::domain(domain, DS::parameters::convergence_tolerance(tolerance, CGAL::parameters::number_of_iterations(iterations))))
                       .sharpness_angle(sharpness);
-    const auto np_semi = DS::parameters::semi_implicit(cl.has("semi-implicit"), np);
+    const auto distance = [&](const Point& p) { return image.iso_surface_distance(p, iso); };
+    const auto np_fit = DS::parameters::fitting_distance(distance, DS::parameters::fitting_tolerance(fitting * voxel,
+                          DS::parameters::number_of_refinement_levels(levels, np)));
+    const auto np_semi = DS::parameters::semi_implicit(cl.has("semi-implicit"), np_fit);
     DS::Intelligent_flow_status status;
     auto run = [&](auto tag) {
       DS::Intelligent_flow_3<Mesh, std::decay_t<decltype(speed)>, decltype(tag)> flow(mesh, speed, np_semi);
@@ -148,6 +158,8 @@ int main(int argc, char** argv)
     ds_example::summary("splits", status.splits);
     ds_example::summary("re_extractions", status.re_extractions);
     ds_example::summary("local_re_extractions", status.local_re_extractions);
+    ds_example::summary("refinement_levels", status.refinement_levels);
+    ds_example::summary("refined_faces", status.refined_faces);
     ds_example::summary("sharp_edges", status.sharp_edges);
     ds_example::summary("converged", status.converged ? 1 : 0);
     ds_example::summary("time", status.time);
