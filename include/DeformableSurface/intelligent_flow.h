@@ -491,9 +491,10 @@ public:
        and the corners of the refined faces (`relax_mesh_region()`);
     3. with a fitting distance, the vertices of those faces are projected onto the data along their
        normals (so that the faces keep their shape): Newton steps on `d(p + t n)`, the derivative by
-       central differences, while `|d|` decreases and `|t|` stays under a target edge length; three
-       rounds, with a round of tangential smoothing between them. The projection is undone at the
-       corners of a face that it turns over, or that it makes intersect another face.
+       central differences, while `|d|` decreases and `|t|` stays under a quarter of a target edge
+       length, kept only where `|d|` ends under a tenth of the tolerance; three rounds, with a
+       round of tangential smoothing between them. The projection is undone at the corners of a
+       face that it turns over, or that it makes intersect another face.
 
     The faces around a sharp edge keep their planes: their edges are split at the midpoints (the
     halves of a sharp edge stay sharp), and their vertices are neither smoothed nor projected. A
@@ -702,13 +703,13 @@ private:
         break;
       const double u = t - d / slope;
       const double du = fitting_distance_(clamped(p + u * n));
-      if(!(std::abs(du) < std::abs(d)) || std::abs(u) > 0.5 * h_)
+      if(!(std::abs(du) < std::abs(d)) || std::abs(u) > 0.25 * h_)
         break;
       t = u;
       d = du;
     }
-    // only onto the data: where the iterations do not reach it (no data within half an edge along
-    // the normal, a distance that is not a distance there), the vertex stays
+    // only onto the data: where the iterations do not reach it (no data within a quarter of an edge
+    // along the normal, a distance that is not a distance there), the vertex stays
     return std::abs(d) <= 0.1 * fitting_tolerance_ ? clamped(p + t * n) : p;
   }
 
