@@ -623,7 +623,12 @@ private:
   void faces_to_refine(std::vector<face_descriptor>& selected, double& worst, bool projected_corners) const
   {
     const std::vector<vertex_descriptor> vs(vertices(tm_).begin(), vertices(tm_).end());
+    // the vertex normals (the sag without data) or the distances of the vertices to the data
     const std::vector<Vector_3> normals = fitting_distance_ ? std::vector<Vector_3>() : vertex_normals(vs);
+    std::vector<double> distance(fitting_distance_ ? vs.size() : 0);
+    internal::parallel_for<ConcurrencyTag>(distance.size(), [&](std::size_t i) {
+      distance[i] = std::abs(fitting_distance_(get(vpm_, vs[i])));
+    }, 256);
     auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm_);
     auto on_sharp = get(CGAL::dynamic_vertex_property_t<bool>(), tm_);
     for(std::size_t i = 0; i < vs.size(); ++i) {
@@ -655,15 +660,13 @@ private:
         // surface), or the projection could not bring it there
         const double off = projected_corners ? fitting_tolerance_ : 2 * fitting_tolerance_;
         for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(fs[i], tm_), tm_))
-          if(!(std::abs(fitting_distance_(get(vpm_, v))) <= off))
+          if(!(distance[get(index, v)] <= off))
             error[i] = -1;
         return;
       }
       double sag = 0;
       for(auto g : CGAL::halfedges_around_face(halfedge(fs[i], tm_), tm_)) {
-        const Vector_3& na = normals[get(index, source(g, tm_))];
-        const Vector_3& nb = normals[get(index, target(g, tm_))];
-        const double angle = std::atan2(internal::vector_length(CGAL::cross_product(na, nb)), CGAL::to_double(na * nb));
+        const double angle = angle_between(normals[get(index, source(g, tm_))], normals[get(index, target(g, tm_))]);
         sag = (std::max)(sag, edge_length(g) * angle / 8);
       }
       error[i] = sag;
@@ -677,17 +680,25 @@ private:
     }
   }
 
+  // the angle between `u` and `v`, in radians
+  static double angle_between(const Vector_3& u, const Vector_3& v)
+  {
+    return std::atan2(internal::vector_length(CGAL::cross_product(u, v)), CGAL::to_double(u * v));
+  }
+
+  // the (area-weighted) normal of the face of `g`, its corners placed by `point(vertex)`
+  template <class PointOf>
+  Vector_3 face_normal(halfedge_descriptor g, const PointOf& point) const
+  {
+    const Point_3 a = point(source(g, tm_)), b = point(target(g, tm_)), c = point(target(next(g, tm_), tm_));
+    return CGAL::cross_product(b - a, c - a);
+  }
+
   // the angle between the normals of the faces on both sides of `g`, in degrees
   double normal_angle(halfedge_descriptor g) const
   {
-    const auto face_normal = [&](halfedge_descriptor k) {
-      const Point_3& a = get(vpm_, source(k, tm_));
-      const Point_3& b = get(vpm_, target(k, tm_));
-      const Point_3& c = get(vpm_, target(next(k, tm_), tm_));
-      return CGAL::cross_product(b - a, c - a);
-    };
-    const Vector_3 n1 = face_normal(g), n2 = face_normal(opposite(g, tm_));
-    return std::atan2(internal::vector_length(CGAL::cross_product(n1, n2)), CGAL::to_double(n1 * n2)) * 180 / CGAL_PI;
+    const auto at = [&](vertex_descriptor v) { return get(vpm_, v); };
+    return angle_between(face_normal(g, at), face_normal(opposite(g, tm_), at)) * 180 / CGAL_PI;
   }
 
   // `p` moved along the unit vector `n` onto the data: Newton steps on the fitting distance (see refine())
@@ -742,18 +753,15 @@ private:
       put(straight, e, false);
     for(auto v : vertices(tm_))
       put(fixed, v, false);
-    std::set<Pair> sharp, straight_pairs;
+    std::set<Pair> sharp;
     for(const auto& uv : sharp_pairs_) {
       sharp.insert(sorted(uv.first, uv.second));
       for(vertex_descriptor s : {uv.first, uv.second})
         for(halfedge_descriptor g : CGAL::halfedges_around_target(halfedge(s, tm_), tm_))
           for(halfedge_descriptor k : {g, opposite(g, tm_)})
             if(!is_border(k, tm_))
-              for(halfedge_descriptor fe : CGAL::halfedges_around_face(k, tm_)) {
+              for(halfedge_descriptor fe : CGAL::halfedges_around_face(k, tm_))
                 put(straight, edge(fe, tm_), true);
-                straight_pairs.insert(sorted(source(fe, tm_), target(fe, tm_)));
-                put(fixed, source(fe, tm_), true);
-              }
     }
     auto seen = get(CGAL::dynamic_vertex_property_t<bool>(), tm_);
     std::vector<vertex_descriptor> touched;
@@ -767,8 +775,6 @@ private:
     std::set<Pair> split_sharp;
     auto on_split = [&](vertex_descriptor v, vertex_descriptor a, vertex_descriptor b) {
       touched.push_back(v);
-      if(straight_pairs.count(sorted(a, b)) != 0)
-        put(fixed, v, true);
       if(sharp.count(sorted(a, b)) != 0) {
         split_sharp.insert(sorted(a, b));
         halves.emplace_back(a, v);
@@ -784,6 +790,13 @@ private:
         kept.push_back(uv);
     kept.insert(kept.end(), halves.begin(), halves.end());
     sharp_pairs_.swap(kept);
+    // the halves of a split straight edge stay straight: the ends of the straight edges are the
+    // vertices of the faces around the sharp edges, and the new vertices on their edges
+    for(auto e : edges(tm_))
+      if(get(straight, e)) {
+        put(fixed, source(halfedge(e, tm_), tm_), true);
+        put(fixed, target(halfedge(e, tm_), tm_), true);
+      }
     std::vector<face_descriptor> region;
     {
       auto in_region = get(CGAL::dynamic_face_property_t<bool>(), tm_);
@@ -822,11 +835,8 @@ private:
       if(round < 2)
         relax_region(false); // no flip: the faces stay those of `before`
     }
-    const auto normal = [&](face_descriptor f, auto point) {
-      const halfedge_descriptor g = halfedge(f, tm_);
-      const Point_3 a = point(source(g, tm_)), b = point(target(g, tm_)), c = point(target(next(g, tm_), tm_));
-      return CGAL::cross_product(b - a, c - a);
-    };
+    const auto now = [&](vertex_descriptor u) { return get(vpm_, u); };
+    const auto then = [&](vertex_descriptor u) { return get(before, u); };
     const auto undo = [&](face_descriptor f) {
       for(vertex_descriptor u : CGAL::vertices_around_face(halfedge(f, tm_), tm_))
         put(vpm_, u, get(before, u));
@@ -836,25 +846,25 @@ private:
       for(vertex_descriptor v : moved)
         for(face_descriptor f : CGAL::faces_around_target(halfedge(v, tm_), tm_))
           if(f != boost::graph_traits<TriangleMesh>::null_face() &&
-             !(CGAL::to_double(normal(f, [&](vertex_descriptor u) { return get(vpm_, u); }) *
-                               normal(f, [&](vertex_descriptor u) { return get(before, u); })) > 0)) {
+             !(CGAL::to_double(face_normal(halfedge(f, tm_), now) * face_normal(halfedge(f, tm_), then)) > 0)) {
             undo(f);
             folded = true;
           }
       if(!folded)
         break;
     }
-    for(int round = 0; round < 3; ++round) {
+    for(int round = 0;; ++round) {
       std::vector<std::pair<face_descriptor, face_descriptor> > pairs;
       CGAL::Polygon_mesh_processing::self_intersections<ConcurrencyTag>(tm_, std::back_inserter(pairs));
       if(pairs.empty())
         return true;
+      if(round == 3)
+        return false;
       for(const auto& fg : pairs) {
         undo(fg.first);
         undo(fg.second);
       }
     }
-    return !CGAL::Polygon_mesh_processing::does_self_intersect<ConcurrencyTag>(tm_);
   }
 
   double edge_length(halfedge_descriptor hd) const
@@ -1116,24 +1126,17 @@ private:
       const double x[3] = {CGAL::to_double(c.where.x()), CGAL::to_double(c.where.y()), CGAL::to_double(c.where.z())};
       const std::array<double, 3> lo{{x[0] - reach, x[1] - reach, x[2] - reach}};
       const std::array<double, 3> hi{{x[0] + reach, x[1] + reach, x[2] + reach}};
-      std::array<std::size_t, 3> i0, i1;
-      if(!grid.index_range(lo, hi, 0, i0, i1))
-        continue;
-      for(std::size_t k = i0[2]; k <= i1[2]; ++k)
-        for(std::size_t j = i0[1]; j <= i1[1]; ++j)
-          for(std::size_t i = i0[0]; i <= i1[0]; ++i) {
-            const std::size_t l = grid.linear(i, j, k);
-            const auto pos = grid.position(l);
-            const double d2 = (pos[0] - x[0]) * (pos[0] - x[0]) + (pos[1] - x[1]) * (pos[1] - x[1]) +
-                              (pos[2] - x[2]) * (pos[2] - x[2]);
-            if(d2 > reach * reach)
-              continue;
-            if(c.merge && phi[l] >= 0 && phi[l] <= delta_) {
-              phi[l] = -0.25 * s;
-            } else if(!c.merge && phi[l] < 0 && phi[l] >= -delta_) {
-              phi[l] = 0.25 * s;
-            }
-          }
+      grid.for_each_sample(lo, hi, 0, [&](std::size_t l) {
+        const auto pos = grid.position(l);
+        const double d2 = (pos[0] - x[0]) * (pos[0] - x[0]) + (pos[1] - x[1]) * (pos[1] - x[1]) +
+                          (pos[2] - x[2]) * (pos[2] - x[2]);
+        if(d2 > reach * reach)
+          return;
+        if(c.merge && phi[l] >= 0 && phi[l] <= delta_)
+          phi[l] = -0.25 * s;
+        else if(!c.merge && phi[l] < 0 && phi[l] >= -delta_)
+          phi[l] = 0.25 * s;
+      });
       (c.merge ? merges : splits) += 1;
     }
   }

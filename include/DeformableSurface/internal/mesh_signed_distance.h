@@ -43,20 +43,24 @@ struct Grid_frame_3
   {
     return {{l % dims[0], (l / dims[0]) % dims[1], l / (dims[0] * dims[1])}};
   }
-  // The index ranges [i0, i1] of the samples from `lo` to `hi` (coordinates), widened by `pad` cells
-  // and clipped to the grid; false when they miss it.
-  bool index_range(const std::array<double, 3>& lo, const std::array<double, 3>& hi, double pad,
-                   std::array<std::size_t, 3>& i0, std::array<std::size_t, 3>& i1) const
+  // Calls `f(l)` with the linear index of every sample of the box from `lo` to `hi` (coordinates),
+  // widened by `pad` cells and clipped to the grid.
+  template <class F>
+  void for_each_sample(const std::array<double, 3>& lo, const std::array<double, 3>& hi, double pad, F&& f) const
   {
+    std::array<std::size_t, 3> i0, i1;
     for(int a = 0; a < 3; ++a) {
       const double t0 = std::floor((lo[a] - origin[a]) / spacing[a] - pad);
       const double t1 = std::ceil((hi[a] - origin[a]) / spacing[a] + pad);
       if(!(t1 >= 0 && t0 <= double(dims[a] - 1)))
-        return false;
+        return;
       i0[a] = std::size_t((std::max)(t0, 0.0));
       i1[a] = std::size_t((std::min)(t1, double(dims[a] - 1)));
     }
-    return true;
+    for(std::size_t k = i0[2]; k <= i1[2]; ++k)
+      for(std::size_t j = i0[1]; j <= i1[1]; ++j)
+        for(std::size_t i = i0[0]; i <= i1[0]; ++i)
+          f(linear(i, j, k));
   }
   std::array<double, 3> position(std::size_t l) const
   {
@@ -108,18 +112,12 @@ public:
           hi[a] = (std::max)(hi[a], c[a]);
         }
       }
-      std::array<std::size_t, 3> i0, i1;
-      if(!grid.index_range(lo, hi, 1.5, i0, i1))
-        continue;
-      for(std::size_t k = i0[2]; k <= i1[2]; ++k)
-        for(std::size_t j = i0[1]; j <= i1[1]; ++j)
-          for(std::size_t i = i0[0]; i <= i1[0]; ++i) {
-            const std::size_t l = grid.linear(i, j, k);
-            if(std::isnan(values[l])) {
-              values[l] = 0; // marked; computed below
-              near.push_back(l);
-            }
-          }
+      grid.for_each_sample(lo, hi, 1.5, [&](std::size_t l) {
+        if(std::isnan(values[l])) {
+          values[l] = 0; // marked; computed below
+          near.push_back(l);
+        }
+      });
     }
     parallel_for<ConcurrencyTag>(near.size(), [&](std::size_t s) {
       const std::size_t l = near[s];
