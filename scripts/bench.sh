@@ -2,7 +2,8 @@
 # Builds and runs every benchmark: each prints one table side by side with its peers and writes it
 # as CSV under build/bench/. bench_reconstruction's table also holds Open3D's reconstructions of
 # the same clouds (scripts/bench_open3d.py; Debian's python3-open3d, installed here if missing);
-# bench_level_set's holds ITK's and scikit-image's segmentations (scripts/bench_level_set.sh).
+# bench_level_set's holds ITK's and scikit-image's segmentations (scripts/bench_level_set.sh),
+# bench_snake's scikit-image's active_contour (scripts/bench_snake.sh).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 DS_CMAKE_ARGS="${DS_CMAKE_ARGS:-} -DDS_BUILD_BENCHMARKS=ON" bash "$root/scripts/setup.sh"
@@ -13,6 +14,7 @@ for b in "$root"/build/bin/bench_*; do
   name=$(basename "$b")
   [ "$name" = bench_reconstruction ] && continue # below, with its Open3D peers
   [ "$name" = bench_level_set ] && continue      # below, with its ITK and scikit-image peers
+  [ "$name" = bench_snake ] && continue          # below, with its scikit-image peer
   echo "== $name" >&2
   "$b" --csv "$out/$name.csv"
 done
@@ -49,5 +51,9 @@ fi
 if [ -x "$root/build/bin/bench_level_set" ]; then
   echo "== bench_level_set" >&2
   DS_SKIP_SETUP=1 bash "$root/scripts/bench_level_set.sh"
+fi
+if [ -x "$root/build/bin/bench_snake" ]; then
+  echo "== bench_snake" >&2
+  DS_SKIP_SETUP=1 bash "$root/scripts/bench_snake.sh"
 fi
 echo "bench: tables in $out" >&2

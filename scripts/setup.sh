@@ -34,11 +34,14 @@ if [ ! -f data/.extracted ] || [ "$archive" -nt data/.extracted ]; then
   tar xzf "$archive" -C "$root"
   touch data/.extracted
 fi
-# a 2D sample picture, shipped with scikit-image (the 2D level-set example's default)
-coins=/usr/lib/python3/dist-packages/skimage/data/coins.png
-if [ -f "$coins" ] && [ ! -f data/images/coins.png ]; then
-  cp "$coins" data/images/coins.png
-fi
+# 2D sample pictures, shipped with scikit-image (coins: the 2D level-set example's default;
+# astronaut: the snake example's; camera: the snake benchmark's)
+for picture in coins astronaut camera; do
+  src=/usr/lib/python3/dist-packages/skimage/data/$picture.png
+  if [ -f "$src" ] && [ ! -f "data/images/$picture.png" ]; then
+    cp "$src" "data/images/$picture.png"
+  fi
+done
 
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.ccache}
 # shellcheck disable=SC2086

@@ -232,31 +232,6 @@ Result run_package(const Case& c, const Settings& s)
 
 // --- peers ---------------------------------------------------------------------------------
 
-std::map<std::string, std::string> read_summary(const fs::path& path)
-{
-  std::map<std::string, std::string> kv;
-  std::ifstream in(path);
-  std::string line;
-  while(std::getline(in, line)) {
-    const auto eq = line.find('=');
-    if(eq != std::string::npos)
-      kv[line.substr(0, eq)] = line.substr(eq + 1);
-  }
-  return kv;
-}
-
-double number(const std::map<std::string, std::string>& kv, const std::string& key)
-{
-  const auto it = kv.find(key);
-  if(it == kv.end())
-    return no_value;
-  try {
-    return std::stod(it->second);
-  } catch(const std::exception&) {
-    return no_value;
-  }
-}
-
 // DIR/<case>.<method>.summary with DIR/<case>.<method>.mask, sorted by method.
 std::vector<Result> load_peers(const std::string& dir, const Case& c)
 {
@@ -273,12 +248,12 @@ std::vector<Result> load_peers(const std::string& dir, const Case& c)
   for(const fs::path& f : files) {
     Result r;
     r.method = f.stem().string().substr(c.name.size() + 1);
-    const auto kv = read_summary(f);
-    r.iterations = std::size_t(std::max(0.0, number(kv, "iterations")));
-    r.seconds_per_iteration = number(kv, "seconds_per_iteration");
-    r.seconds_per_iteration_converge = number(kv, "seconds_per_iteration_converge");
-    r.setup_seconds = number(kv, "setup_seconds");
-    r.total_seconds = number(kv, "total_seconds");
+    const auto kv = ds_bench::read_summary(f.string());
+    r.iterations = std::size_t(std::max(0.0, ds_bench::summary_number(kv, "iterations")));
+    r.seconds_per_iteration = ds_bench::summary_number(kv, "seconds_per_iteration");
+    r.seconds_per_iteration_converge = ds_bench::summary_number(kv, "seconds_per_iteration_converge");
+    r.setup_seconds = ds_bench::summary_number(kv, "setup_seconds");
+    r.total_seconds = ds_bench::summary_number(kv, "total_seconds");
     if(kv.count("converged"))
       r.converged = kv.at("converged");
     if(kv.count("notes"))

@@ -21,6 +21,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <map>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
@@ -291,6 +292,33 @@ inline std::vector<std::string> split(const std::string& s, char sep)
     if(!part.empty())
       parts.push_back(part);
   return parts;
+}
+
+/// The `key=value` lines of a file (a peer's summary); empty when the file cannot be read.
+inline std::map<std::string, std::string> read_summary(const std::string& path)
+{
+  std::map<std::string, std::string> kv;
+  std::ifstream in(path);
+  std::string line;
+  while(std::getline(in, line)) {
+    const auto eq = line.find('=');
+    if(eq != std::string::npos)
+      kv[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  return kv;
+}
+
+/// The number at `key` of a summary, NaN when it is missing or not a number.
+inline double summary_number(const std::map<std::string, std::string>& kv, const std::string& key)
+{
+  const auto it = kv.find(key);
+  if(it == kv.end())
+    return std::numeric_limits<double>::quiet_NaN();
+  try {
+    return std::stod(it->second);
+  } catch(const std::exception&) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
 }
 
 } // namespace ds_bench

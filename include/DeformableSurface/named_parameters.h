@@ -48,6 +48,24 @@ CGAL_DS_NAMED_PARAMETER_TAG(angular_weight_t, angular_weight)
 CGAL_DS_NAMED_PARAMETER_TAG(number_of_subdivision_levels_t, number_of_subdivision_levels)
 CGAL_DS_NAMED_PARAMETER_TAG(descent_step_t, descent_step)
 CGAL_DS_NAMED_PARAMETER_TAG(transition_width_t, transition_width)
+CGAL_DS_NAMED_PARAMETER_TAG(tension_weight_t, tension_weight)
+CGAL_DS_NAMED_PARAMETER_TAG(rigidity_weight_t, rigidity_weight)
+CGAL_DS_NAMED_PARAMETER_TAG(viscosity_t, viscosity)
+CGAL_DS_NAMED_PARAMETER_TAG(mass_t, mass)
+CGAL_DS_NAMED_PARAMETER_TAG(balloon_weight_t, balloon_weight)
+CGAL_DS_NAMED_PARAMETER_TAG(maximum_move_t, maximum_move)
+CGAL_DS_NAMED_PARAMETER_TAG(point_spacing_t, point_spacing)
+CGAL_DS_NAMED_PARAMETER_TAG(contour_ends_t, contour_ends)
+CGAL_DS_NAMED_PARAMETER_TAG(oscillation_damping_t, oscillation_damping)
+CGAL_DS_NAMED_PARAMETER_TAG(grid_spacing_t, grid_spacing)
+CGAL_DS_NAMED_PARAMETER_TAG(reparameterization_period_t, reparameterization_period)
+CGAL_DS_NAMED_PARAMETER_TAG(laplacian_weights_t, laplacian_weights)
+CGAL_DS_NAMED_PARAMETER_TAG(time_integration_t, time_integration)
+CGAL_DS_NAMED_PARAMETER_TAG(line_weight_t, line_weight)
+CGAL_DS_NAMED_PARAMETER_TAG(edge_weight_t, edge_weight)
+CGAL_DS_NAMED_PARAMETER_TAG(termination_weight_t, termination_weight)
+CGAL_DS_NAMED_PARAMETER_TAG(smoothing_sigma_t, smoothing_sigma)
+CGAL_DS_NAMED_PARAMETER_TAG(edge_functional_t, edge_functional)
 #undef CGAL_DS_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -88,6 +106,11 @@ CGAL_DS_NAMED_PARAMETER_TAG(transition_width_t, transition_width)
   | `fitting_distance(d)`, `fitting_tolerance(t)` | the signed distance to the data that the final refinement fits; the RMS distance of a face above which it is refined | `Intelligent_flow_3` |
   | `deformation_weight(a0)`, `boundary_weight(a1)`, `curvature_weight(a2)`, `angular_weight(a3)`, `transition_width(w)` | the weights of the four terms of the balloon's cost; the distance over which its inflation turns to deflation at the data | `make_image_balloon_cost()`, `make_point_set_balloon_cost()` |
   | `descent_step(s)`, `number_of_subdivision_levels(n)` | the gradient-descent step of the balloon, in target edge lengths; its levels of global subdivision | `Intelligent_balloon_3` |
+  | `tension_weight(alpha)`, `rigidity_weight(beta)`, `viscosity(gamma)`, `mass(mu)` | the membrane and thin-plate weights of a snake's internal energy, its damping (the inverse step of its gradient descent) and its mass density | `Active_contour_2`, `Topology_adaptive_snake_2` |
+  | `balloon_weight(k)`, `maximum_move(m)`, `oscillation_damping(b)`, `point_spacing(h)`, `contour_ends(e)` | a snake's pressure force along its normal, the longest move of a point per step, whether a point's longest move shrinks when it oscillates, the spacing its resampling keeps, closed or open with free or fixed ends (`Contour_ends`) | `Active_contour_2`, `Topology_adaptive_snake_2` (the first three) |
+  | `line_weight(w)`, `edge_weight(w)`, `termination_weight(w)`, `smoothing_sigma(s)`, `edge_functional(f)` | the weights of the line, edge and termination functionals of a snake's image energy, the Gaussian smoothing of the image before them, and the form of the edge functional | `snake_image_potential()` |
+  | `grid_spacing(h)`, `reparameterization_period(n)` | the cell size of a T-snake's simplicial grid; the steps between two reparameterizations on it | `Topology_adaptive_snake_2` |
+  | `laplacian_weights(w)`, `time_integration(s)` | the Laplacian of a mesh's membrane and thin-plate stiffness (`Laplacian_weights`); the implicit scheme of its dynamics (`Time_integration`) | `Lagrangian_dynamics_3`, `Dynamic_subdivision_surface_3` (with `mass`, `viscosity`, `tension_weight`, `rigidity_weight`, `time_step`) |
 */
 namespace parameters {
 
@@ -150,6 +173,24 @@ CGAL_DS_NAMED_PARAMETER(angular_weight_t, angular_weight)
 CGAL_DS_NAMED_PARAMETER(number_of_subdivision_levels_t, number_of_subdivision_levels)
 CGAL_DS_NAMED_PARAMETER(descent_step_t, descent_step)
 CGAL_DS_NAMED_PARAMETER(transition_width_t, transition_width)
+CGAL_DS_NAMED_PARAMETER(tension_weight_t, tension_weight)
+CGAL_DS_NAMED_PARAMETER(rigidity_weight_t, rigidity_weight)
+CGAL_DS_NAMED_PARAMETER(viscosity_t, viscosity)
+CGAL_DS_NAMED_PARAMETER(mass_t, mass)
+CGAL_DS_NAMED_PARAMETER(balloon_weight_t, balloon_weight)
+CGAL_DS_NAMED_PARAMETER(maximum_move_t, maximum_move)
+CGAL_DS_NAMED_PARAMETER(point_spacing_t, point_spacing)
+CGAL_DS_NAMED_PARAMETER(contour_ends_t, contour_ends)
+CGAL_DS_NAMED_PARAMETER(oscillation_damping_t, oscillation_damping)
+CGAL_DS_NAMED_PARAMETER(grid_spacing_t, grid_spacing)
+CGAL_DS_NAMED_PARAMETER(reparameterization_period_t, reparameterization_period)
+CGAL_DS_NAMED_PARAMETER(laplacian_weights_t, laplacian_weights)
+CGAL_DS_NAMED_PARAMETER(time_integration_t, time_integration)
+CGAL_DS_NAMED_PARAMETER(line_weight_t, line_weight)
+CGAL_DS_NAMED_PARAMETER(edge_weight_t, edge_weight)
+CGAL_DS_NAMED_PARAMETER(termination_weight_t, termination_weight)
+CGAL_DS_NAMED_PARAMETER(smoothing_sigma_t, smoothing_sigma)
+CGAL_DS_NAMED_PARAMETER(edge_functional_t, edge_functional)
 /// \endcond
 
 } // namespace parameters

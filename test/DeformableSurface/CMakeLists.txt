@@ -33,6 +33,10 @@ ds_add_test(test_level_set)
 ds_add_test(test_intelligent_flow)
 ds_add_test(test_intelligent_balloon)
 ds_add_test(test_feature_recovery)
+ds_add_test(test_active_contour_2)
+ds_add_test(test_topology_adaptive_snake_2)
+ds_add_test(test_lagrangian_dynamics)
+ds_add_test(test_dynamic_subdivision_surface)
 
 # The installed package works for a consumer: install into a scratch prefix, then configure and
 # build a small out-of-tree project that calls find_package(DeformableSurface).
@@ -67,4 +71,12 @@ add_test(NAME test_intelligent_flow_examples
 # one line.
 add_test(NAME test_intelligent_balloon_examples
   COMMAND sh -c "'${CMAKE_BINARY_DIR}/bin/inflate_balloon' '${DS_DATA_DIR}/meshes/bunny00.off' ib.off --samples 5000 --iterations 60 --levels 1 > ib.out && grep -q '^points=5000$' ib.out && grep -q '^levels=1$' ib.out && grep -q '^seeds=1$' ib.out && grep -q '^components=' ib.out && grep -q '^genus=' ib.out && grep -q '^seconds=' ib.out && test -s ib.off && test -s ib_L0.off && test -s ib_L1.off && '${CMAKE_BINARY_DIR}/bin/inflate_balloon' '${DS_DATA_DIR}/images/liver.inr.gz' ibl.off --iterations 5 --levels 0 > ibl.out && grep -q '^steps=5$' ibl.out && grep -q '^levels=0$' ibl.out && test -s ibl_L0.off && ! '${CMAKE_BINARY_DIR}/bin/inflate_balloon' --levels 5 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/inflate_balloon' --seed 1000,0,0 --iterations 1 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/inflate_balloon' /nonexistent.xyz 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/inflate_balloon' --bogus 2>/dev/null"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The snake, T-snake and dynamics examples on their default data: the snake locks onto the
+# astronaut's face (converges), the T-snake splits around the coins (at least 20 contours), the
+# cactus swings and settles on its static solution (plain and as a dynamic subdivision surface);
+# bad options fail with one line.
+add_test(NAME test_snake_examples
+  COMMAND sh -c "'${CMAKE_BINARY_DIR}/bin/snake_2' '${DS_DATA_DIR}/images/astronaut.png' s2.txt --picture s2.png > s2.out && grep -q '^points=400$' s2.out && grep -q '^converged=1$' s2.out && grep -q '^seconds=' s2.out && test $(wc -l < s2.txt) -eq 400 && test -s s2.png && '${CMAKE_BINARY_DIR}/bin/snake_2' '${DS_DATA_DIR}/images/coins.png' s2c.txt --circle 60,50,30 --points 100 --iterations 50 --convergence 0 > s2c.out && grep -q '^iterations=50$' s2c.out && '${CMAKE_BINARY_DIR}/bin/tsnake_2' '${DS_DATA_DIR}/images/coins.png' ts.txt --picture ts.png > ts.out && awk -F= '/^components=/{found=1; exit !($2 >= 20)} END{exit !found}' ts.out && grep -q '^converged=1$' ts.out && test -s ts.txt && test -s ts.png && '${CMAKE_BINARY_DIR}/bin/dynamic_surface' '${DS_DATA_DIR}/meshes/cactus.off' ds.off > ds.out && grep -q '^settled=1$' ds.out && awk -F= '/^overshoot=/{exit !($2 > 0.02)}' ds.out && awk -F= '/^static_error=/{exit !($2 < 1e-4)}' ds.out && test -s ds.off && '${CMAKE_BINARY_DIR}/bin/dynamic_surface' '${DS_DATA_DIR}/meshes/cactus.off' dss.off --subdivision 1 > dss.out && grep -q '^settled=1$' dss.out && grep -q '^faces=4944$' dss.out && ! '${CMAKE_BINARY_DIR}/bin/snake_2' --points 2 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/snake_2' --edge cubic 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/snake_2' /nonexistent.png 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/tsnake_2' --grid 0 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/dynamic_surface' --subdivision 6 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/dynamic_surface' --bogus 2>/dev/null"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
