@@ -7,12 +7,14 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
@@ -217,6 +219,61 @@ inline void draw_segment(std::vector<unsigned char>& rgb, std::size_t width, std
     for(int c = 0; c < 3; ++c)
       rgb[3 * (std::size_t(i) + width * std::size_t(j)) + std::size_t(c)] = colour[std::size_t(c)];
   }
+}
+
+/// The picture in gray, stretched from its lowest to its highest value, as an RGB picture.
+inline std::vector<unsigned char> gray_to_rgb(const Gray_image& im)
+{
+  double lo = 1e300, hi = -1e300;
+  for(double v : im.pixels) {
+    lo = (std::min)(lo, v);
+    hi = (std::max)(hi, v);
+  }
+  std::vector<unsigned char> rgb(3 * im.width * im.height);
+  for(std::size_t p = 0; p < im.pixels.size(); ++p)
+    for(int c = 0; c < 3; ++c)
+      rgb[3 * p + std::size_t(c)] = static_cast<unsigned char>(hi > lo ? 255 * (im.pixels[p] - lo) / (hi - lo) : 0);
+  return rgb;
+}
+
+/// Draws each closed polyline of `polylines` (ranges of points with `x()` and `y()` in pixels) in `colour`.
+template <class Polylines>
+void draw_closed_polylines(std::vector<unsigned char>& rgb, std::size_t width, std::size_t height,
+                           const Polylines& polylines, const std::array<unsigned char, 3>& colour)
+{
+  for(const auto& poly : polylines)
+    for(std::size_t s = 0; s < poly.size(); ++s) {
+      const auto& a = poly[s];
+      const auto& b = poly[(s + 1) % poly.size()];
+      draw_segment(rgb, width, height, double(a.x()), double(a.y()), double(b.x()), double(b.y()), colour);
+    }
+}
+
+/// Writes the picture in gray with the closed polylines drawn in `colour` as a PNG file.
+template <class Polylines>
+void write_contours_picture(const std::string& path, const Gray_image& im, const Polylines& polylines,
+                            const std::array<unsigned char, 3>& colour = {255, 30, 30})
+{
+  std::vector<unsigned char> rgb = gray_to_rgb(im);
+  draw_closed_polylines(rgb, im.width, im.height, polylines, colour);
+  write_png(path, im.width, im.height, rgb);
+}
+
+/// Writes closed 2D polylines in CGAL's polylines format: one line per polyline, the number of
+/// points, then `x y 0` for each, the first repeated at the end (precision 17).
+template <class Polylines>
+void write_closed_polylines(const std::string& path, const Polylines& polylines)
+{
+  std::ofstream out(path);
+  out << std::setprecision(17);
+  for(const auto& poly : polylines) {
+    out << poly.size() + 1;
+    for(std::size_t s = 0; s <= poly.size(); ++s)
+      out << ' ' << poly[s % poly.size()].x() << ' ' << poly[s % poly.size()].y() << " 0";
+    out << '\n';
+  }
+  if(!out)
+    throw std::runtime_error("cannot write '" + path + "'");
 }
 
 } // namespace ds_example

@@ -40,27 +40,6 @@ K::Circle_2 parse_seed(const std::string& text)
   return K::Circle_2(Point(v[0], v[1]), v[2] * v[2]);
 }
 
-// The image in gray with the contours in red.
-void write_picture(const std::string& path, const ds_example::Gray_image& im,
-                   const std::vector<std::vector<Point> >& contours)
-{
-  double lo = 1e300, hi = -1e300;
-  for(double v : im.pixels) {
-    lo = (std::min)(lo, v);
-    hi = (std::max)(hi, v);
-  }
-  std::vector<unsigned char> rgb(3 * im.width * im.height);
-  for(std::size_t p = 0; p < im.pixels.size(); ++p)
-    for(int c = 0; c < 3; ++c)
-      rgb[3 * p + std::size_t(c)] = static_cast<unsigned char>(hi > lo ? 255 * (im.pixels[p] - lo) / (hi - lo) : 0);
-  for(const auto& poly : contours)
-    for(std::size_t s = 0; s < poly.size(); ++s) {
-      const Point& a = poly[s];
-      const Point& b = poly[(s + 1) % poly.size()];
-      ds_example::draw_segment(rgb, im.width, im.height, a.x(), a.y(), b.x(), b.y(), {255, 30, 30});
-    }
-  ds_example::write_png(path, im.width, im.height, rgb);
-}
 
 } // namespace
 
@@ -119,21 +98,13 @@ int main(int argc, char** argv)
       run(CGAL::Parallel_if_available_tag());
     const double seconds = timer.seconds();
 
-    std::ofstream out(output);
-    out << std::setprecision(17);
+    ds_example::write_closed_polylines(output, contours);
     std::size_t vertices = 0;
-    for(const auto& poly : contours) {
-      out << poly.size() + 1;
-      for(std::size_t s = 0; s <= poly.size(); ++s)
-        out << ' ' << poly[s % poly.size()].x() << ' ' << poly[s % poly.size()].y() << " 0";
-      out << '\n';
+    for(const auto& poly : contours)
       vertices += poly.size();
-    }
-    if(!out)
-      throw std::runtime_error("cannot write '" + output + "'");
     std::cerr << "wrote " << output << '\n';
     if(cl.has("picture")) {
-      write_picture(cl.get("picture"), picture, contours);
+      ds_example::write_contours_picture(cl.get("picture"), picture, contours);
       std::cerr << "wrote " << cl.get("picture") << '\n';
     }
     ds_example::summary("vertices", vertices);

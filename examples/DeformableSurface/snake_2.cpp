@@ -39,20 +39,9 @@ namespace {
 void write_picture(const std::string& path, const ds_example::Gray_image& im, const std::vector<Point>& start,
                    const std::vector<Point>& snake)
 {
-  std::vector<unsigned char> rgb(3 * im.width * im.height);
-  const double hi = *std::max_element(im.pixels.begin(), im.pixels.end());
-  for(std::size_t p = 0; p < im.pixels.size(); ++p)
-    for(int c = 0; c < 3; ++c)
-      rgb[3 * p + std::size_t(c)] = static_cast<unsigned char>(hi > 0 ? 255 * im.pixels[p] / hi : 0);
-  auto draw = [&](const std::vector<Point>& poly, std::array<unsigned char, 3> colour) {
-    for(std::size_t s = 0; s < poly.size(); ++s) {
-      const Point& a = poly[s];
-      const Point& b = poly[(s + 1) % poly.size()];
-      ds_example::draw_segment(rgb, im.width, im.height, a.x(), a.y(), b.x(), b.y(), colour);
-    }
-  };
-  draw(start, {60, 120, 255});
-  draw(snake, {255, 30, 30});
+  std::vector<unsigned char> rgb = ds_example::gray_to_rgb(im);
+  ds_example::draw_closed_polylines(rgb, im.width, im.height, std::vector<std::vector<Point> >{start}, {60, 120, 255});
+  ds_example::draw_closed_polylines(rgb, im.width, im.height, std::vector<std::vector<Point> >{snake}, {255, 30, 30});
   ds_example::write_png(path, im.width, im.height, rgb);
 }
 

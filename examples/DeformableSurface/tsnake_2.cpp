@@ -63,21 +63,6 @@ double otsu_threshold(const std::vector<double>& v)
   return threshold;
 }
 
-void write_picture(const std::string& path, const ds_example::Gray_image& im, const std::vector<std::vector<Point> >& contours)
-{
-  std::vector<unsigned char> rgb(3 * im.width * im.height);
-  const double hi = *std::max_element(im.pixels.begin(), im.pixels.end());
-  for(std::size_t p = 0; p < im.pixels.size(); ++p)
-    for(int c = 0; c < 3; ++c)
-      rgb[3 * p + std::size_t(c)] = static_cast<unsigned char>(hi > 0 ? 255 * im.pixels[p] / hi : 0);
-  for(const auto& poly : contours)
-    for(std::size_t s = 0; s < poly.size(); ++s) {
-      const Point& a = poly[s];
-      const Point& b = poly[(s + 1) % poly.size()];
-      ds_example::draw_segment(rgb, im.width, im.height, a.x(), a.y(), b.x(), b.y(), {255, 30, 30});
-    }
-  ds_example::write_png(path, im.width, im.height, rgb);
-}
 
 } // namespace
 
@@ -155,19 +140,10 @@ int main(int argc, char** argv)
     const double seconds = timer.seconds();
     const std::vector<std::vector<Point> > contours = snake.contours();
 
-    std::ofstream out(output);
-    out << std::setprecision(17);
-    for(const auto& poly : contours) {
-      out << poly.size() + 1;
-      for(std::size_t s = 0; s <= poly.size(); ++s)
-        out << ' ' << poly[s % poly.size()].x() << ' ' << poly[s % poly.size()].y() << " 0";
-      out << '\n';
-    }
-    if(!out)
-      throw std::runtime_error("cannot write '" + output + "'");
+    ds_example::write_closed_polylines(output, contours);
     std::cerr << "wrote " << output << '\n';
     if(cl.has("picture")) {
-      write_picture(cl.get("picture"), picture, contours);
+      ds_example::write_contours_picture(cl.get("picture"), picture, contours);
       std::cerr << "wrote " << cl.get("picture") << '\n';
     }
     ds_example::summary("threshold", threshold);

@@ -181,8 +181,7 @@ struct Active_contour_status
 
   A snake (Kass, Witkin and Terzopoulos, "Snakes: active contour models", 1987): a polyline
   `x_0..x_{n-1}` (closed or open, `Contour_ends`) that descends the energy
-  \f[ E = \sum_i \tfrac12 \left(\alpha_i |x_{i+1} - x_i|^2 + \beta_i |x_{i-1} - 2 x_i + x_{i+1}|^2\right)
-        + \sum_i P(x_i) + E_{con} \f]
+  `E = sum_i 1/2 (alpha_i |x_{i+1} - x_i|^2 + beta_i |x_{i-1} - 2 x_i + x_{i+1}|^2) + sum_i P(x_i) + E_con`
   (the internal energy `1/2 (alpha |v_s|^2 + beta |v_ss|^2)` by finite differences over the point
   index, as scikit-image does; the membrane weight of a segment is the mean of its points'
   `alpha`), `P` any `ScalarField_2` (for an image, `snake_image_potential()`), and the constraint
@@ -361,6 +360,7 @@ public:
 
   /// \name Access
   /// @{
+
   /// The contour's points.
   std::vector<Point_2> points() const
   {
@@ -400,6 +400,7 @@ public:
 
   /// \name Changes
   /// @{
+
 
   /// Replaces the potential (tracking: the next frame's image energy); the points stay.
   void set_potential(const ScalarField& potential)
@@ -634,28 +635,15 @@ public:
   template <class Visitor = Default_visitor>
   Active_contour_status run(Visitor&& visitor = Visitor())
   {
-    const auto start = std::chrono::steady_clock::now();
-    status_.cancelled = false;
-    const std::size_t first = status_.steps;
-    Step_report report;
-    report.maximum_iterations = max_iterations_;
-    report.phase = "snake";
-    while(status_.steps - first < max_iterations_) {
-      const bool go_on = step();
-      report.iteration = status_.steps - first;
-      report.active = x_.size();
-      report.time = double(status_.steps) * dt_;
-      if constexpr(!std::is_same<std::decay_t<Visitor>, Default_visitor>::value)
-        report.energy = energy();
-      if(!internal::visit_step(visitor, report)) {
-        status_.cancelled = true;
-        break;
-      }
-      if(!go_on)
-        break;
-    }
-    internal::visit_finish(visitor, report);
-    status_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto outcome = internal::run_steps(visitor, max_iterations_, "snake", [this] { return step(); },
+                                             [this](Step_report& r) {
+                                               r.active = x_.size();
+                                               r.time = double(status_.steps) * dt_;
+                                               if constexpr(!std::is_same<std::decay_t<Visitor>, Default_visitor>::value)
+                                                 r.energy = energy();
+                                             });
+    status_.cancelled = outcome.cancelled;
+    status_.seconds = outcome.seconds;
     return status();
   }
   /// @}

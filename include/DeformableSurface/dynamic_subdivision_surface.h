@@ -245,6 +245,7 @@ public:
 
   /// \name The limit surface
   /// @{
+
   /// The number of limit points (the vertices of the subdivided mesh).
   std::size_t number_of_limit_points() const { return std::size_t(j_.rows()); }
   /// The limit matrix `J` (limit points x control points): `s = J p`.
@@ -281,6 +282,7 @@ public:
 
   /// \name Forces on the limit surface
   /// @{
+
   /// Sets the load on limit point `i`.
   void set_limit_force(std::size_t i, const Vector_3& f)
   {
@@ -325,6 +327,7 @@ public:
 
   /// \name Evolution
   /// @{
+
   /// One time step; the control vertices move.
   void step()
   {
@@ -337,7 +340,7 @@ public:
   template <class Visitor = Default_visitor>
   Lagrangian_dynamics_status run(Visitor&& visitor = Visitor())
   {
-    return run_steps(visitor, [this] { step(); }, "dynamic subdivision", verts_.size());
+    return run_model(visitor, [this] { step(); }, "dynamic subdivision", verts_.size());
   }
   /// The control points of the static solution `K (p - p0) = f_p`, without moving them.
   std::vector<Point_3> static_solution() const

@@ -173,31 +173,23 @@ protected:
     status_.time += dt_;
   }
   template <class Visitor, class Step>
-  Lagrangian_dynamics_status run_steps(Visitor& visitor, const Step& step, const char* phase, std::size_t active)
+  Lagrangian_dynamics_status run_model(Visitor& visitor, const Step& step, const char* phase, std::size_t active)
   {
-    const auto start = std::chrono::steady_clock::now();
-    status_.cancelled = false;
     status_.settled = false;
-    Step_report report;
-    report.maximum_iterations = max_iterations_;
-    report.phase = phase;
-    for(std::size_t k = 0; k < max_iterations_; ++k) {
-      step();
-      report.iteration = k + 1;
-      report.time = status_.time;
-      report.active = active;
-      report.energy = system_.kinetic_energy() + system_.strain_energy();
-      if(!visit_step(visitor, report)) {
-        status_.cancelled = true;
-        break;
-      }
-      if(largest_speed() <= tolerance_) {
-        status_.settled = true;
-        break;
-      }
-    }
-    visit_finish(visitor, report);
-    status_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto outcome = run_steps(
+      visitor, max_iterations_, phase,
+      [&] {
+        step();
+        status_.settled = largest_speed() <= tolerance_;
+        return !status_.settled;
+      },
+      [&](Step_report& r) {
+        r.time = status_.time;
+        r.active = active;
+        r.energy = system_.kinetic_energy() + system_.strain_energy();
+      });
+    status_.cancelled = outcome.cancelled;
+    status_.seconds = outcome.seconds;
     return current_status();
   }
   Lagrangian_dynamics_status current_status() const
@@ -343,6 +335,7 @@ public:
 
   /// \name Constraints and forces
   /// @{
+
   /// Fixes `v` (it stays where it is now) or frees it.
   void set_fixed(vertex_descriptor v, bool fixed = true)
   {
@@ -387,6 +380,7 @@ public:
 
   /// \name Evolution
   /// @{
+
   /// One time step; the mesh's vertices move. \throws std::runtime_error when the step diverges or a force is not finite.
   void step()
   {
@@ -401,7 +395,7 @@ public:
   template <class Visitor = Default_visitor>
   Lagrangian_dynamics_status run(Visitor&& visitor = Visitor())
   {
-    return run_steps(visitor, [this] { step(); }, "dynamics", verts_.size());
+    return run_model(visitor, [this] { step(); }, "dynamics", verts_.size());
   }
   /// The positions of the static solution `K u = f` (forces at the current state), without moving the mesh.
   /// \throws std::runtime_error when `K` is singular on the free vertices.
@@ -421,6 +415,7 @@ public:
 
   /// \name Access
   /// @{
+
   /// The status so far.
   Lagrangian_dynamics_status status() const { return current_status(); }
   /// The kinetic energy `1/2 v^T M v`.

@@ -215,6 +215,7 @@ public:
 
   /// \name Access
   /// @{
+
   /// The closed contours.
   std::vector<Contour> contours() const
   {
@@ -244,6 +245,7 @@ public:
 
   /// \name Evolution
   /// @{
+
   /// Multiplies the pressure at `p` by `q(p)` on every snake, now and after each reparameterization.
   void set_balloon_modulation(std::function<double(const Point_2&)> q)
   {
@@ -279,28 +281,20 @@ public:
   template <class Visitor = Default_visitor>
   Topology_adaptive_snake_status run(Visitor&& visitor = Visitor())
   {
-    const auto start = std::chrono::steady_clock::now();
-    status_.cancelled = false;
-    const std::size_t first = status_.steps;
-    Step_report report;
-    report.maximum_iterations = max_iterations_;
-    report.phase = "t-snake";
-    while(status_.steps - first < max_iterations_) {
-      const std::size_t before = snakes_.size();
-      const bool go_on = step();
-      report.iteration = status_.steps - first;
-      report.active = snakes_.size();
-      if(snakes_.size() != before)
-        internal::visit_topology_change(visitor, report);
-      if(!internal::visit_step(visitor, report)) {
-        status_.cancelled = true;
-        break;
-      }
-      if(!go_on)
-        break;
-    }
-    internal::visit_finish(visitor, report);
-    status_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::size_t before = 0;
+    const auto outcome = internal::run_steps(
+      visitor, max_iterations_, "t-snake",
+      [&] {
+        before = snakes_.size();
+        return step();
+      },
+      [&](Step_report& r) {
+        r.active = snakes_.size();
+        if(snakes_.size() != before)
+          internal::visit_topology_change(visitor, r);
+      });
+    status_.cancelled = outcome.cancelled;
+    status_.seconds = outcome.seconds;
     return status();
   }
 

@@ -107,6 +107,42 @@ void visit_topology_change(Visitor& visitor, const Step_report& report)
     (void)report, (void)v;
 }
 
+/// What `run_steps()` did.
+struct Run_outcome
+{
+  std::size_t steps = 0;  // steps done
+  bool cancelled = false; // the visitor stopped the run
+  double seconds = 0;     // wall-clock seconds
+};
+
+/// The run loop of an engine: `step()` (returns `false` when the model is done) at most
+/// `maximum_iterations` times; after each step `fill(report)` completes the `Step_report` (its
+/// `iteration` is set) and the visitor sees it; `on_finish` at the end.
+template <class Visitor, class Step, class Fill>
+Run_outcome run_steps(Visitor& visitor, std::size_t maximum_iterations, const char* phase, const Step& step, const Fill& fill)
+{
+  const auto start = std::chrono::steady_clock::now();
+  Run_outcome out;
+  Step_report report;
+  report.maximum_iterations = maximum_iterations;
+  report.phase = phase;
+  while(out.steps < maximum_iterations) {
+    const bool go_on = step();
+    ++out.steps;
+    report.iteration = out.steps;
+    fill(report);
+    if(!visit_step(visitor, report)) {
+      out.cancelled = true;
+      break;
+    }
+    if(!go_on)
+      break;
+  }
+  visit_finish(visitor, report);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
 } // namespace internal
 /// \endcond
 

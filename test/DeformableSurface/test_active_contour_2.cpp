@@ -1,5 +1,7 @@
 #include <DeformableSurface/active_contour_2.h>
 
+#include "test_images_2.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 
@@ -19,25 +21,9 @@ using Snake = DS::Active_contour_2<K>;
 
 namespace {
 
-// a disc of intensity 1 on 0 (pixel values), radius r about c, in a w x w image of unit pixels
-Img disc_image(std::size_t w, const P& c, double r)
-{
-  std::vector<double> v(w * w);
-  for(std::size_t j = 0; j < w; ++j)
-    for(std::size_t i = 0; i < w; ++i)
-      v[i + w * j] = std::hypot(double(i) - c.x(), double(j) - c.y()) < r ? 1 : 0;
-  return Img({w, w}, {1, 1}, P(0, 0), std::move(v));
-}
+Img disc_image(std::size_t w, const P& c, double r) { return ds_test::discs_image_2<K>(w, {{c, r}}); }
 
-std::vector<P> circle(const P& c, double r, std::size_t n)
-{
-  std::vector<P> pts;
-  for(std::size_t k = 0; k < n; ++k) {
-    const double t = 2 * CGAL_PI * double(k) / double(n);
-    pts.emplace_back(c.x() + r * std::cos(t), c.y() + r * std::sin(t));
-  }
-  return pts;
-}
+std::vector<P> circle(const P& c, double r, std::size_t n) { return ds_test::circle_2(c, r, n); }
 
 // the largest distance of a point of pts from the circle (c, r)
 double worst_distance(const std::vector<P>& pts, const P& c, double r)
@@ -146,6 +132,26 @@ TEST_CASE("with only internal energy a closed snake shrinks and stays smooth", "
   CHECK(std::abs(cy) < 0.1);
   CHECK(largest_turn(out) < 0.5 * turn0);
   CHECK(largest_turn(out) < 2 * 2 * CGAL_PI / 120);
+}
+
+TEST_CASE("per-point weights: a snake moves only where it has internal energy", "[active_contour_2]")
+{
+  Zero_field flat;
+  std::vector<P> pts = circle(P(0, 0), 10, 40);
+  Flat_snake snake(pts, flat, DS::parameters::viscosity(1.).number_of_iterations(20));
+  // alpha and beta 0 on the first half: the energy there is 0; the second half shrinks
+  std::vector<double> alpha(40, 0.5), beta(40, 0.5);
+  for(std::size_t k = 0; k < 20; ++k)
+    alpha[k] = beta[k] = 0;
+  snake.set_weights(alpha, beta);
+  for(int k = 0; k < 20; ++k)
+    snake.step();
+  const std::vector<P> out = snake.points();
+  // points 2..17 have no weight and no weighted neighbour term reaching them: they stay
+  for(std::size_t k = 2; k < 18; ++k)
+    CHECK(CGAL::squared_distance(out[k], pts[k]) < 1e-20);
+  for(std::size_t k = 24; k < 37; ++k)
+    CHECK(CGAL::squared_distance(out[k], pts[k]) > 1e-4);
 }
 
 TEST_CASE("a spring pulls a point to its anchor and a repulsion pushes points away", "[active_contour_2]")

@@ -22,20 +22,7 @@ using Surface = DS::Dynamic_subdivision_surface_3<Mesh>;
 
 namespace {
 
-Mesh sheet(int n)
-{
-  Mesh m;
-  std::vector<VD> v;
-  for(int j = 0; j < n; ++j)
-    for(int i = 0; i < n; ++i)
-      v.push_back(m.add_vertex(Point(double(i) / (n - 1), double(j) / (n - 1), 0)));
-  for(int j = 0; j + 1 < n; ++j)
-    for(int i = 0; i + 1 < n; ++i) {
-      m.add_face(v[std::size_t(i + n * j)], v[std::size_t(i + 1 + n * j)], v[std::size_t(i + 1 + n * (j + 1))]);
-      m.add_face(v[std::size_t(i + n * j)], v[std::size_t(i + 1 + n * (j + 1))], v[std::size_t(i + n * (j + 1))]);
-    }
-  return m;
-}
+Mesh sheet(int n) { return ds_test::unit_square_sheet<Mesh>(n); }
 
 } // namespace
 

@@ -17,6 +17,27 @@ namespace ds_test {
 
 inline std::string data_path(const std::string& relative) { return std::string(DS_DATA_DIR) + "/" + relative; }
 
+/// The unit square [0, 1]^2 in z = 0 with n x n vertices, each cell split along the diagonal from
+/// (i, j) to (i + 1, j + 1).
+template <class Mesh>
+Mesh unit_square_sheet(int n)
+{
+  Mesh m;
+  using P = typename Mesh::Point;
+  std::vector<typename Mesh::Vertex_index> v;
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i)
+      v.push_back(m.add_vertex(P(double(i) / (n - 1), double(j) / (n - 1), 0)));
+  for(int j = 0; j + 1 < n; ++j)
+    for(int i = 0; i + 1 < n; ++i) {
+      const auto a = v[std::size_t(i + n * j)], b = v[std::size_t(i + 1 + n * j)], c = v[std::size_t(i + 1 + n * (j + 1))],
+                 d = v[std::size_t(i + n * (j + 1))];
+      m.add_face(a, b, c);
+      m.add_face(a, c, d);
+    }
+  return m;
+}
+
 /// A sphere of radius r around c: an icosahedron refined by `levels` Loop steps, vertices projected.
 template <class K>
 CGAL::Surface_mesh<typename K::Point_3> icosphere(int levels, double r = 1,

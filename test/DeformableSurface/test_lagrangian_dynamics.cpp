@@ -1,5 +1,7 @@
 #include <DeformableSurface/lagrangian_dynamics.h>
 
+#include "test_helpers.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -19,24 +21,10 @@ using VD = Mesh::Vertex_index;
 
 namespace {
 
-// the unit square [0, 1]^2 in z = 0, n x n vertices, each cell split along the same diagonal
 template <class M>
 M sheet(int n)
 {
-  M m;
-  using P = typename M::Point;
-  std::vector<typename M::Vertex_index> v;
-  for(int j = 0; j < n; ++j)
-    for(int i = 0; i < n; ++i)
-      v.push_back(m.add_vertex(P(double(i) / (n - 1), double(j) / (n - 1), 0)));
-  for(int j = 0; j + 1 < n; ++j)
-    for(int i = 0; i + 1 < n; ++i) {
-      const auto a = v[std::size_t(i + n * j)], b = v[std::size_t(i + 1 + n * j)], c = v[std::size_t(i + 1 + n * (j + 1))],
-                 d = v[std::size_t(i + n * (j + 1))];
-      m.add_face(a, b, c);
-      m.add_face(a, c, d);
-    }
-  return m;
+  return ds_test::unit_square_sheet<M>(n);
 }
 
 bool on_border(const Point& p)
@@ -56,13 +44,14 @@ VD centre_vertex(const Mesh& m)
 
 TEST_CASE("a damped membrane under a load settles to the static solution K u = f", "[lagrangian_dynamics]")
 {
+  for(auto weights : {DS::Laplacian_weights::COTANGENT, DS::Laplacian_weights::UNIFORM})
   for(auto scheme : {DS::Time_integration::BACKWARD_EULER, DS::Time_integration::NEWMARK}) {
     Mesh m = sheet<Mesh>(21);
     auto fixed = m.add_property_map<VD, bool>("v:fixed", false).first;
     for(VD v : vertices(m))
       fixed[v] = on_border(m.point(v));
     DS::Lagrangian_dynamics_3<Mesh> dyn(
-      m, DS::parameters::time_step(0.05, DS::parameters::time_integration(scheme, DS::parameters::viscosity(4.)))
+      m, DS::parameters::laplacian_weights(weights, DS::parameters::time_step(0.05, DS::parameters::time_integration(scheme, DS::parameters::viscosity(4.))))
            .vertex_is_constrained_map(fixed).number_of_iterations(20000));
     dyn.set_force_field([](const Point&, const Vector&) { return Vector(0, 0, -1); });
     const std::vector<Point> target = dyn.static_solution();
@@ -78,7 +67,11 @@ TEST_CASE("a damped membrane under a load settles to the static solution K u = f
     }
     CHECK(worst < 1e-4);
     // -w1 Laplace(u) = f on the unit square, u = 0 on the border: u(1/2, 1/2) = -0.07367 f / w1
-    CHECK(m.point(centre_vertex(m)).z() == Approx(-0.07367).epsilon(0.02));
+    // (the uniform Laplacian, a net of unit springs, is not a discretization of it)
+    if(weights == DS::Laplacian_weights::COTANGENT)
+      CHECK(m.point(centre_vertex(m)).z() == Approx(-0.07367).epsilon(0.02));
+    else
+      CHECK(m.point(centre_vertex(m)).z() < -0.01);
   }
 }
 

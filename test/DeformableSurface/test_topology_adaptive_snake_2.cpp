@@ -1,5 +1,7 @@
 #include <DeformableSurface/topology_adaptive_snake_2.h>
 
+#include "test_images_2.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <catch2/catch.hpp>
@@ -16,33 +18,11 @@ using T_snake = DS::Topology_adaptive_snake_2<K>;
 
 namespace {
 
-struct Disc
-{
-  P c;
-  double r;
-};
+using Disc = ds_test::Disc_2<P>;
 
-// discs of intensity 1 on 0, anti-aliased, in a w x w image of unit pixels
-Img discs_image(std::size_t w, const std::vector<Disc>& discs)
-{
-  std::vector<double> v(w * w, 0.);
-  for(std::size_t j = 0; j < w; ++j)
-    for(std::size_t i = 0; i < w; ++i)
-      for(const Disc& d : discs)
-        v[i + w * j] = (std::max)(v[i + w * j],
-                                  std::clamp(0.5 - (std::hypot(double(i) - d.c.x(), double(j) - d.c.y()) - d.r), 0., 1.));
-  return Img({w, w}, {1, 1}, P(0, 0), std::move(v));
-}
+Img discs_image(std::size_t w, const std::vector<Disc>& discs) { return ds_test::discs_image_2<K>(w, discs); }
 
-std::vector<P> circle(const P& c, double r, std::size_t n)
-{
-  std::vector<P> pts;
-  for(std::size_t k = 0; k < n; ++k) {
-    const double t = 2 * CGAL_PI * double(k) / double(n);
-    pts.emplace_back(c.x() + r * std::cos(t), c.y() + r * std::sin(t));
-  }
-  return pts;
-}
+std::vector<P> circle(const P& c, double r, std::size_t n) { return ds_test::circle_2(c, r, n); }
 
 double signed_area(const std::vector<P>& c)
 {
