@@ -12,7 +12,7 @@
 #include <DeformableSurface/visitor.h>
 
 #include <Eigen/Sparse>
-#include <Eigen/SparseLU>
+#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <array>
@@ -198,7 +198,7 @@ struct Active_contour_status
   `(K + (gamma/dt + mu/dt^2) I) x' = (gamma/dt) x + (mu/dt^2) (x + dt v) + f(x)`. With the default
   `mu = 0` and `dt = 1` this is Kass' gradient-descent step `(K + gamma I) x' = gamma x + f(x)`
   with step size `1 / gamma`; with `mu > 0` the snake has inertia. The matrix (pentadiagonal,
-  cyclic for a closed snake) is factorized once (`Eigen::SparseLU`) and again only when the points,
+  cyclic for a closed snake) is factorized once (`Eigen::SimplicialLDLT`) and again only when the points,
   the weights or the springs change. A move longer than `maximum_move` `m` is shortened to
   `m tanh(|d| / m)` (scikit-image caps each coordinate so), and a fixed end does not move.
   The explicit image force makes the step unstable where the force changes faster than `gamma`
@@ -589,6 +589,10 @@ public:
         rhs_(Eigen::Index(s.i), 0) += 2 * s.k * s.a[0];
         rhs_(Eigen::Index(s.i), 1) += 2 * s.k * s.a[1];
       }
+    for(const Coupling& c : coupling_) {
+      rhs_(Eigen::Index(c.row), 0) -= c.w * x_[c.fixed][0];
+      rhs_(Eigen::Index(c.row), 1) -= c.w * x_[c.fixed][1];
+    }
     solution_ = solver_.lu->solve(rhs_);
     double longest = 0;
     for(std::size_t i = 0; i < n; ++i) {
@@ -649,7 +653,8 @@ public:
   /// @}
 
 private:
-  using Solver = Eigen::SparseLU<Eigen::SparseMatrix<double> >;
+  using Solver = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> >;
+  struct Coupling { std::size_t row, fixed; double w; };
   // the factorization, which a copy of the snake does not share (it factorizes again)
   struct Factorization
   {
@@ -723,14 +728,21 @@ private:
     return 0.5 * a;
   }
 
-  // K (internal energy and springs) + (gamma/dt + mu/dt^2) I, identity rows at fixed ends
+  // K (internal energy and springs) + (gamma/dt + mu/dt^2) I, symmetric positive definite: the
+  // rows and columns of the fixed ends are the identity, their columns' entries move to the
+  // right-hand side (coupling_)
   void factorize()
   {
     const std::size_t n = x_.size();
     std::vector<Eigen::Triplet<double> > t;
     t.reserve(9 * n + 4 * links_.size() + anchors_.size());
+    coupling_.clear();
     auto add = [&](std::size_t r, std::size_t c, double w) {
-      if(!fixed(r))
+      if(fixed(r))
+        return;
+      if(fixed(c))
+        coupling_.push_back({r, c, w});
+      else
         t.emplace_back(Eigen::Index(r), Eigen::Index(c), w);
     };
     for(std::size_t s = 0; s < segments(); ++s) {
@@ -861,6 +873,7 @@ private:
   std::vector<std::vector<std::array<double, 2> > > history_;
   bool factorized_ = false;
   Factorization solver_;
+  std::vector<Coupling> coupling_;
   Eigen::Matrix<double, Eigen::Dynamic, 2> rhs_, solution_;
   Active_contour_status status_;
 };
