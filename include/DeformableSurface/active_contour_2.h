@@ -11,6 +11,8 @@
 #include <DeformableSurface/named_parameters.h>
 #include <DeformableSurface/visitor.h>
 
+#include <CGAL/Bbox_2.h>
+
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
@@ -292,6 +294,11 @@ public:
         \cgalParamType{`double`}
         \cgalParamDefault{0}
       \cgalParamNEnd
+      \cgalParamNBegin{domain}
+        \cgalParamDescription{a box the points cannot leave (a move is clamped to it)}
+        \cgalParamType{`CGAL::Bbox_2`}
+        \cgalParamDefault{unbounded}
+      \cgalParamNEnd
       \cgalParamNBegin{number_of_iterations}
         \cgalParamDescription{the most steps of `run()`}
         \cgalParamType{`unsigned int`}
@@ -337,6 +344,8 @@ public:
     damping_ = choose_parameter(get_parameter(np, internal_np::oscillation_damping), true);
     spacing_ = choose_parameter(get_parameter(np, internal_np::point_spacing), 0.);
     internal::check_non_negative(spacing_, where_, "point_spacing");
+    const double inf = std::numeric_limits<double>::infinity();
+    domain_ = choose_parameter(get_parameter(np, internal_np::domain), CGAL::Bbox_2(-inf, -inf, inf, inf));
     max_iterations_ = std::size_t(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 2500u));
     if(max_iterations_ == 0)
       internal::throw_invalid_argument(where_, "parameter 'number_of_iterations' must be positive");
@@ -617,8 +626,10 @@ public:
       longest = (std::max)(longest, dx * dx + dy * dy);
     }
     for(std::size_t i = 0; i < n; ++i) {
-      x_[i][0] += move_[i][0];
-      x_[i][1] += move_[i][1];
+      const std::array<double, 2> from = x_[i];
+      x_[i][0] = std::clamp(x_[i][0] + move_[i][0], domain_.xmin(), domain_.xmax());
+      x_[i][1] = std::clamp(x_[i][1] + move_[i][1], domain_.ymin(), domain_.ymax());
+      move_[i] = {x_[i][0] - from[0], x_[i][1] - from[1]};
       v_[i] = {move_[i][0] / dt_, move_[i][1] / dt_};
     }
     ++status_.steps;
@@ -867,6 +878,7 @@ private:
   std::vector<Link> links_;
   std::vector<Repulsion> repulsions_;
   std::function<double(const Point_2&)> q_;
+  CGAL::Bbox_2 domain_;
   bool damping_ = true;
   double gamma_ = 0.01, mu_ = 0, dt_ = 1, kappa_ = 0, max_move_ = 0, spacing_ = 0, tolerance_ = 0.1;
   std::size_t max_iterations_ = 2500, phase_ = 0;

@@ -206,7 +206,7 @@ public:
   */
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Dynamic_subdivision_surface_3(TriangleMesh& control, const NamedParameters& np = parameters::default_values())
-    : tm_(control), vpm_(parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+    : vpm_(parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_property_map(CGAL::vertex_point, control)))
   {
     using parameters::choose_parameter;
@@ -396,7 +396,6 @@ private:
     }
     return j_.transpose() * fs;
   }
-  TriangleMesh& tm_;
   VertexPointMap vpm_;
   std::vector<vertex_descriptor> verts_;
   std::unordered_map<vertex_descriptor, std::size_t> index_;

@@ -320,7 +320,7 @@ public:
   */
   template <class NamedParameters = parameters::Default_named_parameters>
   explicit Lagrangian_dynamics_3(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
-    : tm_(tm), vpm_(parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+    : vpm_(parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                  get_property_map(CGAL::vertex_point, tm)))
   {
     read_parameters(np, where_);
@@ -492,7 +492,6 @@ private:
       put(vpm_, verts_[i], Point_3(x(0), x(1), x(2)));
     }
   }
-  TriangleMesh& tm_;
   VertexPointMap vpm_;
   std::vector<vertex_descriptor> verts_;
   std::unordered_map<vertex_descriptor, std::size_t> index_;

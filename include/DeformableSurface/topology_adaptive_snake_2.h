@@ -261,14 +261,9 @@ public:
   */
   bool step()
   {
-    double longest = 0;
-    for(Snake& s : snakes_) {
+    for(Snake& s : snakes_)
       s.step();
-      longest = (std::max)(longest, s.last_move());
-      clamp_to_domain(s);
-    }
     ++status_.steps;
-    last_move_ = longest;
     if(status_.steps % period_ == 0) {
       reparameterize();
       status_.converged = !snakes_.empty() && tolerance_ > 0 && double(stable_ * period_) * tolerance_ >= h_;
@@ -332,33 +327,25 @@ private:
   Snake make_snake(const Contour& c) const
   {
     Snake s(c, *potential_,
-            parameters::oscillation_damping(
+            parameters::domain(
+              inner_domain(),
+              parameters::oscillation_damping(
               damping_,
               parameters::maximum_move(
                 max_move_,
                 parameters::balloon_weight(
                   kappa_, parameters::convergence_tolerance(
-                            0., parameters::viscosity(gamma_, parameters::rigidity_weight(beta_, parameters::tension_weight(alpha_))))))));
+                            0., parameters::viscosity(gamma_, parameters::rigidity_weight(beta_, parameters::tension_weight(alpha_)))))))));
     if(q_)
       s.set_balloon_modulation(q_);
     return s;
   }
 
-  void clamp_to_domain(Snake& s) const
+  // the box half a cell inside the grid's border vertices (which are outside)
+  CGAL::Bbox_2 inner_domain() const
   {
-    bool out = false;
-    std::vector<Point_2> pts = s.points();
-    const double lo_x = domain_.xmin() + 0.5 * h_, hi_x = domain_.xmin() + double(nx_ - 1) * h_ - 0.5 * h_;
-    const double lo_y = domain_.ymin() + 0.5 * h_, hi_y = domain_.ymin() + double(ny_ - 1) * h_ - 0.5 * h_;
-    for(Point_2& p : pts) {
-      const double x = std::clamp(CGAL::to_double(p.x()), lo_x, hi_x), y = std::clamp(CGAL::to_double(p.y()), lo_y, hi_y);
-      if(x != CGAL::to_double(p.x()) || y != CGAL::to_double(p.y())) {
-        p = Point_2(x, y);
-        out = true;
-      }
-    }
-    if(out)
-      s.set_points(pts);
+    return CGAL::Bbox_2(domain_.xmin() + 0.5 * h_, domain_.ymin() + 0.5 * h_, domain_.xmin() + (double(nx_) - 1.5) * h_,
+                        domain_.ymin() + (double(ny_) - 1.5) * h_);
   }
 
   double gx(std::size_t i) const { return domain_.xmin() + double(i) * h_; }
@@ -497,7 +484,7 @@ private:
   std::vector<Snake> snakes_;
   std::function<double(const Point_2&)> q_;
   CGAL::Bbox_2 domain_;
-  double h_ = 2, alpha_ = 0.01, beta_ = 0.1, gamma_ = 0.01, kappa_ = 0, max_move_ = 1, tolerance_ = 0.04, last_move_ = 0;
+  double h_ = 2, alpha_ = 0.01, beta_ = 0.1, gamma_ = 0.01, kappa_ = 0, max_move_ = 1, tolerance_ = 0.04;
   bool damping_ = true;
   std::size_t nx_ = 0, ny_ = 0, period_ = 5, max_iterations_ = 5000, stable_ = 0;
   std::vector<std::uint8_t> inside_;

@@ -200,21 +200,25 @@ TEST_CASE("open snakes: free ends move, fixed ends do not", "[active_contour_2]"
     const double t = CGAL_PI * double(k) / 30;
     arc.emplace_back(10 * std::cos(t), 10 * std::sin(t));
   }
-  const auto np = DS::parameters::viscosity(1., DS::parameters::rigidity_weight(0., DS::parameters::tension_weight(0.1))).number_of_iterations(100);
-  Flat_snake free_snake(arc, flat, DS::parameters::viscosity(1., DS::parameters::rigidity_weight(0., DS::parameters::tension_weight(1., DS::parameters::contour_ends(DS::Contour_ends::FREE_FREE)))).number_of_iterations(100));
-  free_snake.run();
-  CHECK(!free_snake.is_closed());
+  // a membrane (no rigidity) with the given ends and tension
+  auto open = [&](DS::Contour_ends ends, double alpha) {
+    Flat_snake s(arc, flat, DS::parameters::viscosity(1., DS::parameters::rigidity_weight(0., DS::parameters::tension_weight(alpha, DS::parameters::contour_ends(ends)))).number_of_iterations(100));
+    CHECK(!s.is_closed());
+    s.run();
+    return s.points();
+  };
+  const std::vector<P> free_ends = open(DS::Contour_ends::FREE_FREE, 1.);
   // a free membrane contracts towards its centre of mass (the ends move in)
-  CHECK(CGAL::squared_distance(free_snake.points().front(), free_snake.points().back()) < 19.5 * 19.5);
-  Flat_snake fixed_start(arc, flat, DS::parameters::viscosity(1., DS::parameters::rigidity_weight(0., DS::parameters::tension_weight(0.1, DS::parameters::contour_ends(DS::Contour_ends::FIXED_FREE)))).number_of_iterations(100));
-  fixed_start.run();
-  CHECK(fixed_start.points().front() == arc.front());
-  CHECK(fixed_start.points().back() != arc.back());
-  Flat_snake fixed_end(arc, flat, DS::parameters::viscosity(1., DS::parameters::rigidity_weight(0., DS::parameters::tension_weight(0.1, DS::parameters::contour_ends(DS::Contour_ends::FREE_FIXED)))).number_of_iterations(100));
-  fixed_end.run();
-  CHECK(fixed_end.points().back() == arc.back());
-  CHECK(fixed_end.points().front() != arc.front());
-  (void)np;
+  CHECK(CGAL::squared_distance(free_ends.front(), free_ends.back()) < 19.5 * 19.5);
+  const std::vector<P> fixed_start = open(DS::Contour_ends::FIXED_FREE, 0.1);
+  CHECK(fixed_start.front() == arc.front());
+  CHECK(fixed_start.back() != arc.back());
+  const std::vector<P> fixed_end = open(DS::Contour_ends::FREE_FIXED, 0.1);
+  CHECK(fixed_end.back() == arc.back());
+  CHECK(fixed_end.front() != arc.front());
+  const std::vector<P> both = open(DS::Contour_ends::FIXED_FIXED, 0.1);
+  CHECK(both.front() == arc.front());
+  CHECK(both.back() == arc.back());
 }
 
 TEST_CASE("the Lagrangian snake has inertia; the first-order one does not", "[active_contour_2]")
@@ -267,6 +271,15 @@ TEST_CASE("a balloon snake grows and gains points by resampling", "[active_conto
   Flat_snake back(cw, flat, DS::parameters::convergence_tolerance(0., DS::parameters::balloon_weight(0.5, DS::parameters::viscosity(1., DS::parameters::rigidity_weight(0.01, DS::parameters::tension_weight(0.01))))).number_of_iterations(10));
   back.run();
   CHECK(CGAL::to_double(CGAL::squared_distance(back.points()[0], P(0, 0))) > 6 * 6);
+  // a domain stops the growth at its box
+  Flat_snake boxed(circle(P(0, 0), 3, 20), flat, DS::parameters::domain(CGAL::Bbox_2(-5, -5, 5, 4), DS::parameters::viscosity(1., DS::parameters::balloon_weight(0.5))).number_of_iterations(40));
+  boxed.run();
+  for(const P& p : boxed.points()) {
+    CHECK(p.x() >= -5);
+    CHECK(p.x() <= 5);
+    CHECK(p.y() >= -5);
+    CHECK(p.y() <= 4);
+  }
 }
 
 TEST_CASE("tracking a disc that moves over a sequence of frames", "[active_contour_2]")
