@@ -66,6 +66,13 @@ CGAL_DS_NAMED_PARAMETER_TAG(edge_weight_t, edge_weight)
 CGAL_DS_NAMED_PARAMETER_TAG(termination_weight_t, termination_weight)
 CGAL_DS_NAMED_PARAMETER_TAG(smoothing_sigma_t, smoothing_sigma)
 CGAL_DS_NAMED_PARAMETER_TAG(edge_functional_t, edge_functional)
+CGAL_DS_NAMED_PARAMETER_TAG(distance_metric_t, distance_metric)
+CGAL_DS_NAMED_PARAMETER_TAG(boundary_constraint_t, boundary_constraint)
+CGAL_DS_NAMED_PARAMETER_TAG(sweeping_function_t, sweeping_function)
+CGAL_DS_NAMED_PARAMETER_TAG(index_factor_t, index_factor)
+CGAL_DS_NAMED_PARAMETER_TAG(moving_frame_t, moving_frame)
+CGAL_DS_NAMED_PARAMETER_TAG(vertex_region_map_t, vertex_region_map)
+CGAL_DS_NAMED_PARAMETER_TAG(region_of_interest_distance_t, region_of_interest_distance)
 #undef CGAL_DS_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -111,6 +118,9 @@ CGAL_DS_NAMED_PARAMETER_TAG(edge_functional_t, edge_functional)
   | `line_weight(w)`, `edge_weight(w)`, `termination_weight(w)`, `smoothing_sigma(s)`, `edge_functional(f)` | the weights of the line, edge and termination functionals of a snake's image energy, the Gaussian smoothing of the image before them, and the form of the edge functional | `snake_image_potential()` |
   | `grid_spacing(h)`, `reparameterization_period(n)` | the cell size of a T-snake's simplicial grid; the steps between two reparameterizations on it | `Topology_adaptive_snake_2` |
   | `laplacian_weights(w)`, `time_integration(s)` | the Laplacian of a mesh's membrane and thin-plate stiffness (`Laplacian_weights`); the implicit scheme of its dynamics (`Time_integration`) | `Lagrangian_dynamics_3`, `Dynamic_subdivision_surface_3` (with `mass`, `viscosity`, `tension_weight`, `rigidity_weight`, `time_step`) |
+  | `distance_metric(m)`, `vertex_region_map(r)` | topological (shortest edge path) or Euclidean distances (`Distance_metric`); the vertices that a distance may go through | `Rubber_sweeper_deformation_3` (the first), `topological_distances()` (the second) |
+  | `index_factor(alpha)`, `sweeping_function(f)`, `moving_frame(f)` | how concentrated a sweep is around its handle, the form of the sweeping parameter (`Sweeping_function`), the frame that the trajectory carries (`Moving_frame`) | `deform_by_rubber_sweeper()` |
+  | `boundary_constraint(b)`, `region_of_interest_distance(d)` | whether the border of an open surface stays; the distance from the handle beyond which nothing moves | `Rubber_sweeper_deformation_3`, `deform_by_rubber_sweeper()` |
 */
 namespace parameters {
 
@@ -191,6 +201,13 @@ CGAL_DS_NAMED_PARAMETER(edge_weight_t, edge_weight)
 CGAL_DS_NAMED_PARAMETER(termination_weight_t, termination_weight)
 CGAL_DS_NAMED_PARAMETER(smoothing_sigma_t, smoothing_sigma)
 CGAL_DS_NAMED_PARAMETER(edge_functional_t, edge_functional)
+CGAL_DS_NAMED_PARAMETER(distance_metric_t, distance_metric)
+CGAL_DS_NAMED_PARAMETER(boundary_constraint_t, boundary_constraint)
+CGAL_DS_NAMED_PARAMETER(sweeping_function_t, sweeping_function)
+CGAL_DS_NAMED_PARAMETER(index_factor_t, index_factor)
+CGAL_DS_NAMED_PARAMETER(moving_frame_t, moving_frame)
+CGAL_DS_NAMED_PARAMETER(vertex_region_map_t, vertex_region_map)
+CGAL_DS_NAMED_PARAMETER(region_of_interest_distance_t, region_of_interest_distance)
 /// \endcond
 
 } // namespace parameters

@@ -37,6 +37,9 @@ ds_add_test(test_active_contour_2)
 ds_add_test(test_topology_adaptive_snake_2)
 ds_add_test(test_lagrangian_dynamics)
 ds_add_test(test_dynamic_subdivision_surface)
+ds_add_test(test_topological_distance)
+ds_add_test(test_mesh_segmentation)
+ds_add_test(test_rubber_sweeper)
 
 # The installed package works for a consumer: install into a scratch prefix, then configure and
 # build a small out-of-tree project that calls find_package(DeformableSurface).
