@@ -19,6 +19,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ds_example {
@@ -258,6 +259,106 @@ void write_contours_picture(const std::string& path, const Gray_image& im, const
   draw_closed_polylines(rgb, im.width, im.height, polylines, colour);
   write_png(path, im.width, im.height, rgb);
 }
+
+/// A shaded picture of triangles and polylines in 3D, seen along a direction (orthographic, a
+/// z-buffer, Lambert shading with a headlight): the pictures of the mesh examples, with no library.
+class Mesh_picture
+{
+public:
+  using P3 = std::array<double, 3>;
+
+  /// Seen from `elevation` and `azimuth` (degrees; 0, 0 looks along -x with z up, as render.py).
+  Mesh_picture(double elevation, double azimuth, std::size_t width = 800, std::size_t height = 600)
+    : width_(width), height_(height)
+  {
+    const double e = elevation * M_PI / 180, a = azimuth * M_PI / 180;
+    view_ = {std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)}; // towards the viewer
+    right_ = {-std::sin(a), std::cos(a), 0};
+    up_ = {-std::sin(e) * std::cos(a), -std::sin(e) * std::sin(a), std::cos(e)};
+  }
+
+  void add_triangle(const P3& a, const P3& b, const P3& c, const std::array<unsigned char, 3>& colour)
+  {
+    triangles_.push_back({{a, b, c}, colour});
+  }
+  void add_polyline(const std::vector<P3>& points, const std::array<unsigned char, 3>& colour)
+  {
+    polylines_.push_back({points, colour});
+  }
+
+  void write(const std::string& path) const
+  {
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    auto fit = [&](const P3& p) {
+      const double u = dot(p, right_), v = dot(p, up_);
+      lo[0] = (std::min)(lo[0], u), hi[0] = (std::max)(hi[0], u);
+      lo[1] = (std::min)(lo[1], v), hi[1] = (std::max)(hi[1], v);
+    };
+    for(const auto& t : triangles_)
+      for(const P3& p : t.first)
+        fit(p);
+    for(const auto& l : polylines_)
+      for(const P3& p : l.first)
+        fit(p);
+    const double scale = 0.92 * (std::min)(double(width_) / (std::max)(1e-300, hi[0] - lo[0]),
+                                           double(height_) / (std::max)(1e-300, hi[1] - lo[1]));
+    const double cu = (lo[0] + hi[0]) / 2, cv = (lo[1] + hi[1]) / 2;
+    auto project = [&](const P3& p) {
+      return P3{double(width_) / 2 + scale * (dot(p, right_) - cu), double(height_) / 2 - scale * (dot(p, up_) - cv),
+                dot(p, view_)};
+    };
+    std::vector<unsigned char> rgb(3 * width_ * height_, 255);
+    std::vector<double> depth(width_ * height_, -1e300);
+    for(const auto& t : triangles_) {
+      const P3 a = project(t.first[0]), b = project(t.first[1]), c = project(t.first[2]);
+      const P3 e1{t.first[1][0] - t.first[0][0], t.first[1][1] - t.first[0][1], t.first[1][2] - t.first[0][2]};
+      const P3 e2{t.first[2][0] - t.first[0][0], t.first[2][1] - t.first[0][1], t.first[2][2] - t.first[0][2]};
+      const P3 n{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+      const double ln = std::sqrt(dot(n, n));
+      const double shade = ln > 0 ? 0.25 + 0.75 * std::abs(dot(n, view_)) / ln : 0.25;
+      const double area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+      if(std::abs(area) < 1e-12)
+        continue;
+      const long i0 = (std::max)(0L, long(std::floor((std::min)({a[0], b[0], c[0]}))));
+      const long i1 = (std::min)(long(width_) - 1, long(std::ceil((std::max)({a[0], b[0], c[0]}))));
+      const long j0 = (std::max)(0L, long(std::floor((std::min)({a[1], b[1], c[1]}))));
+      const long j1 = (std::min)(long(height_) - 1, long(std::ceil((std::max)({a[1], b[1], c[1]}))));
+      for(long j = j0; j <= j1; ++j)
+        for(long i = i0; i <= i1; ++i) {
+          const double x = double(i) + 0.5, y = double(j) + 0.5;
+          const double wa = ((b[0] - x) * (c[1] - y) - (c[0] - x) * (b[1] - y)) / area;
+          const double wb = ((c[0] - x) * (a[1] - y) - (a[0] - x) * (c[1] - y)) / area;
+          const double wc = 1 - wa - wb;
+          if(wa < 0 || wb < 0 || wc < 0)
+            continue;
+          const double z = wa * a[2] + wb * b[2] + wc * c[2];
+          const std::size_t k = std::size_t(i) + width_ * std::size_t(j);
+          if(z <= depth[k])
+            continue;
+          depth[k] = z;
+          for(int ch = 0; ch < 3; ++ch)
+            rgb[3 * k + std::size_t(ch)] = static_cast<unsigned char>(shade * t.second[std::size_t(ch)]);
+        }
+    }
+    for(const auto& l : polylines_)
+      for(std::size_t s = 0; s + 1 < l.first.size(); ++s) {
+        const P3 a = project(l.first[s]), b = project(l.first[s + 1]);
+        for(double o : {-1.0, 0.0, 1.0}) {
+          draw_segment(rgb, width_, height_, a[0] + o, a[1], b[0] + o, b[1], l.second);
+          draw_segment(rgb, width_, height_, a[0], a[1] + o, b[0], b[1] + o, l.second);
+        }
+      }
+    write_png(path, width_, height_, rgb);
+  }
+
+private:
+  static double dot(const P3& a, const P3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+  std::size_t width_, height_;
+  P3 view_, right_, up_;
+  std::vector<std::pair<std::array<P3, 3>, std::array<unsigned char, 3> > > triangles_;
+  std::vector<std::pair<std::vector<P3>, std::array<unsigned char, 3> > > polylines_;
+};
 
 /// Writes closed 2D polylines in CGAL's polylines format: one line per polyline, the number of
 /// points, then `x y 0` for each, the first repeated at the end (precision 17).

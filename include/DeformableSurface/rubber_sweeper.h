@@ -141,7 +141,8 @@ struct Frame3
 
 // One step of the double reflection method from the frame `f` at `x0` to the point `x1` with the
 // unit tangent `t1`.
-inline Frame3 double_reflection(const Frame3& f, const Vec3& x0, const Vec3& x1, const Vec3& t1)
+inline Frame3 double_reflection(const Frame3& f, const Vec3& x0, const Vec3& x1, const Vec3& t1,
+                                bool reorthonormalize = true)
 {
   Vec3 r = f.n, t = f.t;
   const Vec3 v1 = x1 - x0;
@@ -154,9 +155,11 @@ inline Frame3 double_reflection(const Frame3& f, const Vec3& x0, const Vec3& x1,
   const double c2 = dot3(v2, v2);
   if(c2 > 1e-300)
     r = r - (2 / c2 * dot3(v2, r)) * v2;
-  // re-orthonormalize against the drift of long runs
-  r = r - dot3(r, t1) * t1;
-  r = (1 / norm3(r)) * r;
+  // the reflections keep the frame orthonormal; a long run of steps re-orthonormalizes against drift
+  if(reorthonormalize) {
+    r = r - dot3(r, t1) * t1;
+    r = (1 / norm3(r)) * r;
+  }
   return {t1, r, cross3(t1, r)};
 }
 
@@ -170,7 +173,7 @@ public:
   Swept_path(std::shared_ptr<const Trajectory_base> curve, Moving_frame type, const char* where)
     : curve_(std::move(curve)), type_(type)
   {
-    constexpr int M = 512;
+    constexpr int M = 2048;
     step_ = 1.0 / M;
     samples_.resize(M + 1);
     length_ = 0;
@@ -185,6 +188,7 @@ public:
       const double nd = norm3(d);
       if(!(nd > 0))
         throw_invalid_argument(where, "the trajectory is degenerate: its derivative vanishes at t = " + std::to_string(t));
+      s.d = d;
       s.tangent = (1 / nd) * d;
       if(j > 0)
         length_ += norm3(s.p - samples_[std::size_t(j - 1)].p);
@@ -232,21 +236,45 @@ public:
     return {dot3(f0_.t, d), dot3(f0_.n, d), dot3(f0_.b, d)};
   }
 
-  // T(v) = P(t) + F(t) L(v)
+  // T(v) = P(t) + F(t) L(v). The rotation-minimizing frame comes from the sampled frames: P and
+  // P' at t by cubic Hermite interpolation of the samples' exact values (exact at the samples, an
+  // error of order step^4 elsewhere, step^3 times the jump of the third derivative at a spline
+  // knot), then one double reflection from the sample below. The Frenet frame is evaluated on the
+  // curve itself.
   Vec3 transform(double t, const Vec3& v) const
   {
-    const Vec3 l = local(v);
     if(t <= 0)
       return v;
-    const Frame3 f = frame(t);
-    const Vec3 p = curve_->point(t);
+    const Vec3 l = local(v);
+    Frame3 f;
+    Vec3 p;
+    if(type_ == Moving_frame::FRENET) {
+      f = frame(t);
+      p = curve_->point(t);
+    } else {
+      const double x = std::min(t, 1.0) / step_;
+      const std::size_t j = std::min(samples_.size() - 2, std::size_t(x));
+      const double u = x - double(j);
+      const Sample& a = samples_[j];
+      if(u == 0) {
+        f = a.frame;
+        p = a.p;
+      } else {
+        const Sample& b = samples_[j + 1];
+        const double u2 = u * u, u3 = u2 * u;
+        p = (2 * u3 - 3 * u2 + 1) * a.p + (step_ * (u3 - 2 * u2 + u)) * a.d + (3 * u2 - 2 * u3) * b.p +
+            (step_ * (u3 - u2)) * b.d;
+        const Vec3 d = ((6 * u2 - 6 * u) / step_) * (a.p - b.p) + (3 * u2 - 4 * u + 1) * a.d + (3 * u2 - 2 * u) * b.d;
+        f = double_reflection(a.frame, a.p, p, (1 / norm3(d)) * d, false);
+      }
+    }
     return p + l[0] * f.t + l[1] * f.n + l[2] * f.b;
   }
 
 private:
   struct Sample
   {
-    Vec3 p, tangent;
+    Vec3 p, d, tangent; // P, P' and P' / |P'|
     Frame3 frame;
   };
 
@@ -342,9 +370,13 @@ template <class GeomTraits>
 class Cubic_spline_trajectory_3
 {
 public:
+  /// The kernel.
   using Geom_traits = GeomTraits;
+  /// The number type.
   using FT = typename GeomTraits::FT;
+  /// The point type.
   using Point_3 = typename GeomTraits::Point_3;
+  /// The vector type.
   using Vector_3 = typename GeomTraits::Vector_3;
 
   /*!
@@ -447,6 +479,8 @@ private:
     const std::size_t i =
       std::min(u_.size() - 2, std::size_t(std::upper_bound(u_.begin(), u_.end(), t) - u_.begin()) - 1);
     const double h = u_[i + 1] - u_[i], a = u_[i + 1] - t, b = t - u_[i];
+    if(order == 0 && (b == 0 || a == 0)) // exactly the knot's point
+      return b == 0 ? y_[i] : y_[i + 1];
     internal::Vec3 out;
     for(std::size_t c = 0; c < 3; ++c) {
       const double m0 = m_[i][c], m1 = m_[i + 1][c], c0 = y_[i][c] / h - m0 * h / 6, c1 = y_[i + 1][c] / h - m1 * h / 6;
@@ -530,8 +564,11 @@ template <class GeomTraits, class PointFunction, class DerivativeFunction, class
 class Parametric_trajectory_3
 {
 public:
+  /// The number type.
   using FT = typename GeomTraits::FT;
+  /// The point type.
   using Point_3 = typename GeomTraits::Point_3;
+  /// The vector type.
   using Vector_3 = typename GeomTraits::Vector_3;
 
   /// The curve of `p`, with the derivatives `dp` and `ddp`.
@@ -610,11 +647,17 @@ public:
   /// \name Types
   /// @{
 
+  /// The mesh type.
   using Triangle_mesh = TriangleMesh;
+  /// The vertex point map.
   using Vertex_point_map = VertexPointMap;
+  /// The point type.
   using Point_3 = typename boost::property_traits<VertexPointMap>::value_type;
+  /// The kernel of the points.
   using Geom_traits = typename CGAL::Kernel_traits<Point_3>::Kernel;
+  /// The vertex type.
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  /// The face type.
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   /// @}
 
@@ -819,6 +862,21 @@ public:
     handles_[i].roi = Region::VERTICES;
     handles_[i].label = std::move(label);
     handles_[i].stale_distances = true;
+  }
+
+  /*!
+    Limits handle `i` to the faces of the patch `patch` of a user segmentation (for example the
+    output of `marker_controlled_segmentation()`), as the other overload does with those faces.
+    \tparam FacePatchMap a model of `ReadablePropertyMap` from faces to the type of `patch`.
+  */
+  template <class FacePatchMap, class PatchId>
+  void set_region_of_interest(std::size_t i, const FacePatchMap& face_patch_map, const PatchId& patch)
+  {
+    std::vector<face_descriptor> region;
+    for(face_descriptor f : faces(*tm_))
+      if(get(face_patch_map, f) == patch)
+        region.push_back(f);
+    set_region_of_interest(i, region);
   }
 
   /// Limits handle `i` to the vertices closer than `d > 0` to it.

@@ -307,6 +307,18 @@ TEST_CASE("regions of interest: by distance, by segmentation; Euclidean distance
     DS::Rubber_sweeper_deformation_3<Mesh> sweeper(m);
     const std::size_t i = sweeper.add_handle(top, Spline(std::vector<Point>{m.point(top), Point(0.3, 0, 1.6)}));
     sweeper.set_region_of_interest(i, upper);
+    sweeper.preprocess();
+    const std::vector<double> from_faces = [&] {
+      std::vector<double> g;
+      for(VD v : vertices(m))
+        g.push_back(sweeper.global_parameter(i, v));
+      return g;
+    }();
+    sweeper.set_region_of_interest(i, patch, std::size_t(0)); // the same region from the patch map
+    sweeper.preprocess();
+    for(VD v : vertices(m))
+      REQUIRE(sweeper.global_parameter(i, v) == from_faces[std::size_t(v)]);
+    CHECK_THROWS_WITH(sweeper.set_region_of_interest(i, patch, std::size_t(1)), Catch::Contains("not inside the region"));
     sweeper.deform();
     std::size_t moved = 0;
     for(VD v : vertices(m)) {
