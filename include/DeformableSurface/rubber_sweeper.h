@@ -195,7 +195,22 @@ public:
     }
     if(!(length_ > 0))
       throw_invalid_argument(where, "the trajectory is degenerate: it has no length");
-    for(int j = 0; j <= M; ++j) {
+    // Frenet: where the curvature vanishes the frame is carried by double reflection from the
+    // previous sample, and before the first sample with a curvature (a natural spline starts
+    // straight) it is carried back from that sample, so that F(t) does not jump near t = 0
+    int first = 0; // Frenet: the first sample with a curvature, whose frame is already set
+    bool curved = false;
+    if(type_ == Moving_frame::FRENET) {
+      for(int j = 0; j <= M && !curved; ++j)
+        if(frenet(j * step_, samples_[std::size_t(j)].frame)) {
+          first = j;
+          curved = true;
+        }
+      for(int j = first - 1; curved && j >= 0; --j)
+        samples_[std::size_t(j)].frame = double_reflection(samples_[std::size_t(j + 1)].frame, samples_[std::size_t(j + 1)].p,
+                                                           samples_[std::size_t(j)].p, samples_[std::size_t(j)].tangent);
+    }
+    for(int j = curved ? first + 1 : 0; j <= M; ++j) {
       Sample& s = samples_[std::size_t(j)];
       if(type_ == Moving_frame::FRENET && frenet(j * step_, s.frame))
         continue;
@@ -204,6 +219,7 @@ public:
       else
         s.frame = double_reflection(samples_[std::size_t(j - 1)].frame, samples_[std::size_t(j - 1)].p, s.p, s.tangent);
     }
+    first_curved_ = first * step_;
     p0_ = samples_[0].p;
     f0_ = samples_[0].frame;
   }
@@ -219,7 +235,7 @@ public:
   Frame3 frame(double t) const
   {
     Frame3 f;
-    if(type_ == Moving_frame::FRENET && frenet(t, f))
+    if(type_ == Moving_frame::FRENET && t >= first_curved_ && frenet(t, f))
       return f;
     const std::size_t j = std::min(samples_.size() - 1, std::size_t(std::max(0.0, t) / step_));
     const Sample& s = samples_[j];
@@ -306,6 +322,7 @@ private:
   Moving_frame type_ = Moving_frame::ROTATION_MINIMIZING;
   std::vector<Sample> samples_;
   double step_ = 1;
+  double first_curved_ = 0; // Frenet: the parameter of the first sample with a curvature
   double length_ = 0;
   Vec3 p0_{0, 0, 0};
   Frame3 f0_;
@@ -322,7 +339,8 @@ inline double sweeping_parameter(double G, double alpha, Sweeping_function f)
   if(f == Sweeping_function::POWER)
     return std::pow(u, alpha);
   const double y = std::pow(0.5, alpha);                              // S(a) = 2^-alpha
-  const double a = 0.5 - std::sin(std::asin(1 - 2 * y) / 3);          // a = S^-1(y)
+  // a = S^-1(y); for a tiny y (a large alpha) the closed form loses its digits: S(a) ~ 3 a^2
+  const double a = y < 1e-6 ? std::sqrt(y / 3) : 0.5 - std::sin(std::asin(1 - 2 * y) / 3);
   const double b = u / ((1 / a - 2) * (1 - u) + 1);                    // Schlick's bias, b(1/2) = a
   return smoothstep(b);
 }
@@ -753,6 +771,8 @@ public:
     const std::size_t s = slot_of(h, "add_handle");
     if(is_locked(s))
       internal::throw_invalid_argument("add_handle", "the handle vertex is locked");
+    if(boundary_constraint_ && CGAL::is_border(h, *tm_))
+      internal::throw_invalid_argument("add_handle", "the handle vertex is on the border held by the boundary constraint");
     Handle handle;
     handle.slot = s;
     handle.alpha = choose_parameter(get_parameter(np, internal_np::index_factor), 1.0);
@@ -911,9 +931,16 @@ public:
   /// \name Constraints
   /// @{
 
-  /// Sets whether the border of an open surface stays (`G = D / (D + B)`).
+  /*!
+    Sets whether the border of an open surface stays (`G = D / (D + B)`).
+    \throws std::invalid_argument if a handle is on the border (nothing changes).
+  */
   void set_boundary_constraint(bool b)
   {
+    if(b)
+      for(const Handle& h : handles_)
+        if(CGAL::is_border(verts_[h.slot], *tm_))
+          internal::throw_invalid_argument("set_boundary_constraint", "a handle is on the border that the constraint would hold");
     if(b != boundary_constraint_)
       mark_all_stale();
     boundary_constraint_ = b;
@@ -921,30 +948,48 @@ public:
   /// Whether the boundary constraint is on.
   bool boundary_constraint() const { return boundary_constraint_; }
 
-  /// Locks `v`: it never moves. \throws std::invalid_argument if `v` is not a vertex or is a handle.
-  void insert_locked_vertex(vertex_descriptor v)
-  {
-    const std::size_t s = slot_of(v, "insert_locked_vertex");
-    for(const Handle& h : handles_)
-      if(h.slot == s)
-        internal::throw_invalid_argument("insert_locked_vertex", "the vertex is a handle");
-    if(is_locked(s))
-      return;
-    locks_.push_back(s);
-    lock_distances_.clear();
-    mark_all_stale();
-  }
-  /// Locks every vertex of `range`.
+  /*!
+    Locks `v`: it never moves; it is one point constraint `l_i` of the paper.
+    \throws std::invalid_argument if `v` is not a vertex or is a handle.
+  */
+  void insert_locked_vertex(vertex_descriptor v) { insert_locked_vertices(std::vector<vertex_descriptor>{v}); }
+
+  /*!
+    Locks every vertex of `range` as one point constraint: its term uses the distance to the
+    nearest of them, `G_l = D / (D + D(v, range))` (one multi-source search, so that locking a
+    whole region costs what locking one vertex does).
+    \throws std::invalid_argument if a vertex is not a vertex of the mesh or is a handle (nothing is locked then).
+  */
   template <class VertexRange>
   void insert_locked_vertices(const VertexRange& range)
   {
-    for(vertex_descriptor v : range)
-      insert_locked_vertex(v);
+    const char* where = "insert_locked_vertices";
+    std::vector<vertex_descriptor> wanted(std::begin(range), std::end(range));
+    if(wanted.empty())
+      return;
+    std::sort(wanted.begin(), wanted.end());
+    wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+    std::vector<std::size_t> term;
+    for(std::size_t i = 0; i < verts_.size(); ++i) // one pass: safe for descriptors of other meshes
+      if(std::binary_search(wanted.begin(), wanted.end(), verts_[i]))
+        term.push_back(i);
+    if(term.size() != wanted.size())
+      internal::throw_invalid_argument(where, "a vertex is not a vertex of the mesh");
+    for(const Handle& h : handles_)
+      if(std::binary_search(term.begin(), term.end(), h.slot))
+        internal::throw_invalid_argument(where, "the vertex is a handle");
+    locked_.resize(verts_.size(), 0);
+    for(std::size_t i : term)
+      locked_[i] = 1;
+    locks_.push_back(std::move(term));
+    lock_distances_.clear();
+    mark_all_stale();
   }
   /// Unlocks every vertex.
   void clear_locked_vertices()
   {
     locks_.clear();
+    locked_.clear();
     lock_distances_.clear();
     mark_all_stale();
   }
@@ -1192,7 +1237,7 @@ private:
     return handles_[i];
   }
 
-  bool is_locked(std::size_t s) const { return std::find(locks_.begin(), locks_.end(), s) != locks_.end(); }
+  bool is_locked(std::size_t s) const { return s < locked_.size() && locked_[s]; }
 
   void mark_all_stale()
   {
@@ -1304,8 +1349,8 @@ private:
     // the lock terms
     if(lock_distances_.size() != locks_.size()) {
       lock_distances_.clear();
-      for(std::size_t l : locks_)
-        lock_distances_.push_back(distances_from({l}, nullptr));
+      for(const std::vector<std::size_t>& term : locks_)
+        lock_distances_.push_back(distances_from(term, nullptr));
     }
     std::vector<const std::vector<double>*> terms;
     if(!B.empty() && std::isfinite(B[h.slot]))
@@ -1380,7 +1425,8 @@ private:
   std::vector<vertex_descriptor> verts_;
   std::vector<internal::Vec3> orig_;
   std::vector<Handle> handles_;
-  std::vector<std::size_t> locks_;
+  std::vector<std::vector<std::size_t> > locks_; // the point constraints, each a set of vertices
+  std::vector<unsigned char> locked_;
   std::vector<std::vector<double> > lock_distances_;
   std::vector<double> boundary_distance_;
   Distance_metric metric_ = Distance_metric::TOPOLOGICAL;
@@ -1413,7 +1459,7 @@ private:
       \cgalParamDefault{see there}
     \cgalParamNEnd
     \cgalParamNBegin{vertex_is_constrained_map}
-      \cgalParamDescription{the locked vertices (`true`)}
+      \cgalParamDescription{the locked vertices (`true`), together one point constraint (`insert_locked_vertices()`)}
       \cgalParamType{a model of `ReadablePropertyMap` from vertices to `bool`}
       \cgalParamDefault{no vertex locked}
     \cgalParamNEnd
@@ -1447,10 +1493,14 @@ Rubber_sweep_report deform_by_rubber_sweeper(TriangleMesh& tm, const Trajectory&
   const std::size_t h = sweeper.add_handle(trajectory, np);
   if constexpr(!is_default_parameter<NamedParameters, CGAL::internal_np::vertex_is_constrained_t>::value) {
     const auto locked = get_parameter(np, CGAL::internal_np::vertex_is_constrained);
+    std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> range;
     for(auto v : vertices(tm))
       if(get(locked, v) && v != sweeper.handle_vertex(h))
-        sweeper.insert_locked_vertex(v);
+        range.push_back(v);
+    sweeper.insert_locked_vertices(range); // one point constraint: the distance to the nearest locked vertex
   }
+  if(max_length > 0 && !CGAL::is_triangle_mesh(tm))
+    internal::throw_invalid_argument("deform_by_rubber_sweeper", "the mesh is not a triangle mesh (needed by maximum_edge_length)");
   sweeper.preprocess();
   Rubber_sweep_report report = sweeper.deform(1);
   if(max_length > 0) {

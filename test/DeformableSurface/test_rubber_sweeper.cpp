@@ -423,8 +423,28 @@ TEST_CASE("trajectories: splines interpolate or smooth, sketches are simplified,
   CHECK(result[0][0].x() < 1.6);
 }
 
+TEST_CASE("the Frenet frame of a spline that starts straight does not jump near the start", "[rubber_sweeper]")
+{
+  // a natural spline has P''(0) = 0: the frame there is carried back from where the curve bends
+  Mesh m = ds_test::icosphere<K>(2, 0.3, Point(0, 0, -0.3));
+  const VD h = extreme_vertex(m, 2, true);
+  m.point(h) = Point(0, 0, 0);
+  const Spline bend(std::vector<Point>{Point(0, 0, 0), Point(1, 0, 0), Point(2, 1, 0)});
+  for(DS::Moving_frame frame : {DS::Moving_frame::FRENET, DS::Moving_frame::ROTATION_MINIMIZING}) {
+    Mesh copy = m;
+    DS::Rubber_sweeper_deformation_3<Mesh> sweeper(copy);
+    sweeper.add_handle(h, bend, DS::parameters::moving_frame(frame));
+    const auto r = sweeper.deform(1e-4);
+    CHECK(r.largest_displacement < 1e-3);
+    sweeper.deform(1);
+    CHECK(dist(copy.point(h), Point(2, 1, 0)) < 1e-12);
+  }
+}
+
 TEST_CASE("the smooth sweeping function: equal to the power function half way, flat at both ends", "[rubber_sweeper]")
 {
+  // a very large index factor keeps the half-way value (the closed form of S^-1 would lose it)
+  CHECK(DS::internal::sweeping_parameter(0.5, 60.0, DS::Sweeping_function::SMOOTH) == Approx(std::pow(0.5, 60.0)));
   for(double alpha : {0.7, 1.0, 3.0, 7.0}) {
     const auto H = [&](double G) { return DS::internal::sweeping_parameter(G, alpha, DS::Sweeping_function::SMOOTH); };
     CHECK(H(0) == Approx(1));
@@ -479,6 +499,25 @@ TEST_CASE("bad input gets a clear error and leaves the mesh as it was", "[rubber
   const auto report = on_quads.deform(); // the sweep itself works on any polygon mesh
   CHECK(report.moved_vertices == 7);
   CHECK_THROWS_WITH(on_quads.refine(0.1), Catch::Contains("not a triangle mesh"));
+  // the free function checks before it deforms
+  Mesh quads2 = quads;
+  const std::vector<Point> quads_before = positions(quads2);
+  CHECK_THROWS_WITH(DS::deform_by_rubber_sweeper(quads2, Spline(std::vector<Point>{quads2.point(VD(0)), Point(3, 3, 3)}),
+                                                 DS::parameters::maximum_edge_length(0.1)),
+                    Catch::Contains("not a triangle mesh"));
+  CHECK(positions(quads2) == quads_before);
+  // a handle on the border that the boundary constraint holds is refused, in either order
+  Mesh open = ds_test::unit_square_sheet<Mesh>(5);
+  DS::Rubber_sweeper_deformation_3<Mesh> constrained(open, DS::parameters::boundary_constraint(true));
+  const Spline lift(std::vector<Point>{open.point(VD(0)), Point(0, 0, 1)});
+  CHECK_THROWS_WITH(constrained.add_handle(VD(0), lift), Catch::Contains("border"));
+  DS::Rubber_sweeper_deformation_3<Mesh> later(open);
+  later.add_handle(VD(0), lift);
+  CHECK_THROWS_WITH(later.set_boundary_constraint(true), Catch::Contains("border"));
+  CHECK(!later.boundary_constraint());
+  CHECK_THROWS_WITH(later.insert_locked_vertices(std::vector<VD>{VD(3), VD(100000)}), Catch::Contains("not a vertex"));
+  later.deform(); // still usable, nothing locked
+  CHECK(open.point(VD(3)) != Point(0.75, 0, 0));
 }
 
 TEST_CASE("the free function bends a finger of CGAL's hand", "[rubber_sweeper]")
