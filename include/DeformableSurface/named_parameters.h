@@ -73,6 +73,8 @@ CGAL_DS_NAMED_PARAMETER_TAG(index_factor_t, index_factor)
 CGAL_DS_NAMED_PARAMETER_TAG(moving_frame_t, moving_frame)
 CGAL_DS_NAMED_PARAMETER_TAG(vertex_region_map_t, vertex_region_map)
 CGAL_DS_NAMED_PARAMETER_TAG(region_of_interest_distance_t, region_of_interest_distance)
+CGAL_DS_NAMED_PARAMETER_TAG(constraint_weight_t, constraint_weight)
+CGAL_DS_NAMED_PARAMETER_TAG(link_weight_t, link_weight)
 #undef CGAL_DS_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -121,6 +123,7 @@ CGAL_DS_NAMED_PARAMETER_TAG(region_of_interest_distance_t, region_of_interest_di
   | `distance_metric(m)`, `vertex_region_map(r)` | topological (shortest edge path) or Euclidean distances (`Distance_metric`); the vertices that a distance may go through | `Rubber_sweeper_deformation_3` (the first), `topological_distances()` (the second) |
   | `index_factor(alpha)`, `sweeping_function(f)`, `moving_frame(f)` | how concentrated a sweep is around its handle, the form of the sweeping parameter (`Sweeping_function`), the frame that the trajectory carries (`Moving_frame`) | `deform_by_rubber_sweeper()` |
   | `boundary_constraint(b)`, `region_of_interest_distance(d)` | whether the border of an open surface stays; the distance from the handle beyond which nothing moves | `Rubber_sweeper_deformation_3`, `deform_by_rubber_sweeper()` |
+  | `constraint_weight(w)`, `link_weight(w)` | the weights of the fixed and handle positions and rotations, and of the links between parts | `Assembly_deformation_3` |
 */
 namespace parameters {
 
@@ -208,6 +211,8 @@ CGAL_DS_NAMED_PARAMETER(index_factor_t, index_factor)
 CGAL_DS_NAMED_PARAMETER(moving_frame_t, moving_frame)
 CGAL_DS_NAMED_PARAMETER(vertex_region_map_t, vertex_region_map)
 CGAL_DS_NAMED_PARAMETER(region_of_interest_distance_t, region_of_interest_distance)
+CGAL_DS_NAMED_PARAMETER(constraint_weight_t, constraint_weight)
+CGAL_DS_NAMED_PARAMETER(link_weight_t, link_weight)
 /// \endcond
 
 } // namespace parameters

@@ -6,6 +6,8 @@
 /// Non-manifold surfaces kept as manifold sheets plus a junction record: the curves along which
 /// sheets meet, welding into a polygon soup, and the topology of such a soup.
 
+#include <DeformableSurface/internal/union_find.h>
+
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -59,25 +61,6 @@ struct Soup_topology
   std::size_t nonmanifold_edges = 0;  ///< edges of three polygons or more
   long euler_characteristic = 0;      ///< `V - E + F`
 };
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-
-struct Union_find
-{
-  std::vector<std::size_t> parent;
-  explicit Union_find(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t(0)); }
-  std::size_t find(std::size_t i)
-  {
-    while(parent[i] != i)
-      i = parent[i] = parent[parent[i]];
-    return i;
-  }
-  void unite(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
-};
-
-} // namespace internal
-/// \endcond
 
 /*!
   \ingroup PkgDeformableSurfaceNonManifold

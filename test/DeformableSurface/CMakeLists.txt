@@ -40,6 +40,7 @@ ds_add_test(test_dynamic_subdivision_surface)
 ds_add_test(test_topological_distance)
 ds_add_test(test_mesh_segmentation)
 ds_add_test(test_rubber_sweeper)
+ds_add_test(test_assembly_deformation)
 
 # The installed package works for a consumer: install into a scratch prefix, then configure and
 # build a small out-of-tree project that calls find_package(DeformableSurface).
@@ -89,4 +90,11 @@ add_test(NAME test_snake_examples
 # animation frames, the adaptive subdivision; a bad option and a path without points fail.
 add_test(NAME test_rubber_sweeper_examples
   COMMAND sh -c "'${CMAKE_BINARY_DIR}/bin/rubber_sweeper' '${DS_DATA_DIR}/meshes/hand.off' rs.off --picture rs.png --frames 3 > rs.out && grep -q '^vertices=1197$' rs.out && grep -q '^handle_error=0$' rs.out && grep -q '^distance_seconds=' rs.out && grep -q '^deform_seconds=' rs.out && test -s rs.png && test -s rs_frame_000.off && test -s rs_frame_002.off && cmp -s rs_frame_002.off rs.off && '${CMAKE_BINARY_DIR}/bin/rubber_sweeper' --sphere sp.off --alphas 0.7,1,3,7 --picture sp.png > sp.out && test -s sp_a0.7.off && test -s sp_a1.off && test -s sp_a3.off && test -s sp_a7.off && test -s sp.png && grep -q '^handle_error=0$' sp.out && '${CMAKE_BINARY_DIR}/bin/rubber_sweeper' '${DS_DATA_DIR}/meshes/hand.off' rsr.off --max-edge 0.06 --smooth > rsr.out && ! grep -q '^new_vertices=0$' rsr.out && grep -q '^handle_error=0$' rsr.out && ! '${CMAKE_BINARY_DIR}/bin/rubber_sweeper' --bogus 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/rubber_sweeper' --path ';' 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/rubber_sweeper' --alpha 0 2>/dev/null"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The assembly deformation example: the generated shell assembly (three parts, the rib welded to the
+# plate, the upper plate linked, the hole a form feature) and CGAL's elephant read as a soup; a bad
+# box and an unknown option fail.
+add_test(NAME test_assembly_examples
+  COMMAND sh -c "'${CMAKE_BINARY_DIR}/bin/deform_assembly' generated da.off --picture da.png > da.out && grep -q '^parts=3$' da.out && grep -q '^form_features=1$' da.out && grep -q '^free_parts=0$' da.out && ! grep -q '^links=0$' da.out && grep -q '^preprocess_seconds=' da.out && grep -q '^solve_seconds=' da.out && test -s da.off && test -s da.png && '${CMAKE_BINARY_DIR}/bin/deform_assembly' '${DS_DATA_DIR}/meshes/elephant.off' el.off --link-distance 0 > el.out && grep -q '^vertices=2775$' el.out && grep -q '^parts=1$' el.out && test -s el.off && ! '${CMAKE_BINARY_DIR}/bin/deform_assembly' --fixed 1,0,0,0,1,1 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/deform_assembly' --bogus 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/deform_assembly' /nonexistent.off 2>/dev/null"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
