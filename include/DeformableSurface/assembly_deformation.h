@@ -98,11 +98,10 @@ struct Assembly_deformation_report
   move. After `preprocess()`, `set_handle_transformation()` and `deform()` cost back-substitutions
   only (the three coordinates solved together).
 
-  \tparam TriangleMesh a model of `FaceListGraph` with triangle faces.
-  \tparam VertexPointMap a model of `ReadWritePropertyMap` from vertices to points.
+  \tparam TriangleMesh a model of `FaceListGraph` with triangle faces and an internal vertex point map
+  (read at construction, written by `deform()`).
 */
-template <class TriangleMesh,
-          class VertexPointMap = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>
+template <class TriangleMesh>
 class Assembly_deformation_3
 {
 public:
@@ -112,7 +111,7 @@ public:
   /// The part type.
   using Triangle_mesh = TriangleMesh;
   /// The point type.
-  using Point_3 = typename boost::property_traits<VertexPointMap>::value_type;
+  using Point_3 = typename boost::property_traits<typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type;
   /// The kernel of the points.
   using Geom_traits = typename CGAL::Kernel_traits<Point_3>::Kernel;
   /// The vector type.
@@ -229,10 +228,10 @@ public:
     double sum = 0;
     for(std::size_t k = 0; k < targets.size(); ++k) {
       const std::size_t t = global_of(targets[k], where);
-      if(t == l.a)
-        internal::throw_invalid_argument(where, "a vertex cannot be linked to itself");
-      if(!std::isfinite(weights[k]))
-        internal::throw_invalid_argument(where, "a weight is not finite");
+      if(t == l.a || weld_[t] == weld_[l.a])
+        internal::throw_invalid_argument(where, "a vertex cannot be linked to itself (or to a coincident copy of it)");
+      if(!(weights[k] >= 0 && weights[k] <= 1))
+        internal::throw_invalid_argument(where, "a weight of a link must be in [0, 1]");
       l.targets.push_back(t);
       l.weights.push_back(weights[k]);
       sum += weights[k];
@@ -256,19 +255,22 @@ public:
   std::size_t add_links_in_region(const VertexRange& region, double distance)
   {
     internal::check_positive(distance, "add_links_in_region", "distance");
+    std::vector<std::size_t> chosen;
+    for(const Vertex& v : region) // every vertex checked before anything changes
+      chosen.push_back(global_of(v, "add_links_in_region"));
+    stale();
     build_trees();
     std::vector<char> blocked(p0_.size(), 0);
     for(const Link& l : links_)
-      block_ring(l.a, blocked);
+      block_link(l, blocked);
     std::size_t added = 0;
-    for(const Vertex& v : region) {
-      const std::size_t i = global_of(v, "add_links_in_region");
+    for(const std::size_t i : chosen) {
       if(blocked[i])
         continue;
       double best = distance;
       Link link;
       for(std::size_t c = 0; c < trees_.size(); ++c) {
-        if(c == component_[i])
+        if(c == component_[i] || trees_[c]->empty())
           continue;
         const auto hit = trees_[c]->closest_point_and_primitive(to_point(p0_[i]));
         const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(hit.first, to_point(p0_[i]))));
@@ -283,11 +285,10 @@ public:
         welded = welded || weld_[t] == weld_[i];
       if(link.targets.empty() || welded)
         continue;
-      links_.push_back(link);
-      block_ring(i, blocked);
+      block_link(link, blocked);
+      links_.push_back(std::move(link));
       ++added;
     }
-    stale();
     return added;
   }
   /// The number of links.
@@ -316,11 +317,13 @@ public:
   {
     if(!(std::abs(rotation.norm() - 1) < 1e-6))
       internal::throw_invalid_argument("set_handle_transformation", "the rotation is not a unit quaternion");
-    rotation_ = rotation.normalized();
-    translation_ = {CGAL::to_double(translation.x()), CGAL::to_double(translation.y()), CGAL::to_double(translation.z())};
-    center_ = {CGAL::to_double(center.x()), CGAL::to_double(center.y()), CGAL::to_double(center.z())};
-    if(!translation_.allFinite() || !center_.allFinite())
+    const Eigen::Vector3d t(CGAL::to_double(translation.x()), CGAL::to_double(translation.y()), CGAL::to_double(translation.z()));
+    const Eigen::Vector3d c(CGAL::to_double(center.x()), CGAL::to_double(center.y()), CGAL::to_double(center.z()));
+    if(!t.allFinite() || !c.allFinite())
       internal::throw_invalid_argument("set_handle_transformation", "the translation or the center is not finite");
+    rotation_ = rotation.normalized();
+    translation_ = t;
+    center_ = c;
   }
   /// The rotation about the centroid of the handles, then the translation.
   void set_handle_transformation(const Eigen::Quaterniond& rotation, const Vector_3& translation)
@@ -395,6 +398,8 @@ public:
     }
     for(std::size_t k = 0; k < links_.size(); ++k) {
       const Link& l = links_[k];
+      if(link_row_[k] == none_) // a link of a part that no constraint reaches
+        continue;
       Eigen::Vector3d rhs = rot(l.a) * l.offset - offset(l.a);
       for(std::size_t t = 0; t < l.targets.size(); ++t)
         rhs += l.weights[t] * offset(l.targets[t]);
@@ -454,7 +459,22 @@ private:
     double sum = 0;
     std::vector<std::pair<std::size_t, double> > neighbours;
   };
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Geom_traits, CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap> > >;
+  // the original positions of a part's vertices, for the trees of the automatic links
+  struct Original_point_map
+  {
+    using key_type = vertex_descriptor;
+    using value_type = Point_3;
+    using reference = Point_3;
+    using category = boost::readable_property_map_tag;
+    const std::vector<Eigen::Vector3d>* p0 = nullptr;
+    const std::map<vertex_descriptor, std::size_t>* index = nullptr;
+    friend Point_3 get(const Original_point_map& m, vertex_descriptor v)
+    {
+      const Eigen::Vector3d& p = (*m.p0)[m.index->at(v)];
+      return Point_3(p.x(), p.y(), p.z());
+    }
+  };
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Geom_traits, CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, Original_point_map> > >;
 
   template <class NamedParameters>
   void init(const NamedParameters& np)
@@ -500,8 +520,8 @@ private:
         int k = 0;
         for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm), tm))
           g[std::size_t(k++)] = index_[p].at(v);
-        const Eigen::Vector3d n = (p0_[g[1]] - p0_[g[0]]).cross(p0_[g[2]] - p0_[g[0]]);
-        if(!(n.norm() > 1e-300))
+        const Eigen::Vector3d e1 = p0_[g[1]] - p0_[g[0]], e2 = p0_[g[2]] - p0_[g[0]];
+        if(!(e1.cross(e2).norm() > 1e-12 * e1.norm() * e2.norm())) // an angle below 1e-12 (or a zero side)
           internal::throw_invalid_argument(where, "part " + std::to_string(p) + " has a degenerate face");
         for(int c = 0; c < 3; ++c) {
           const std::size_t o = g[std::size_t(c)], i = g[std::size_t((c + 1) % 3)], j = g[std::size_t((c + 2) % 3)];
@@ -567,6 +587,9 @@ private:
     if(!trees_.empty())
       return;
     component_.assign(p0_.size(), none_);
+    weld_members_.assign(p0_.size(), {});
+    for(std::size_t g = 0; g < p0_.size(); ++g)
+      weld_members_[weld_[g]].push_back(g);
     std::vector<std::vector<face_descriptor> > component_faces;
     for(std::size_t p = 0; p < parts_.size(); ++p) {
       const TriangleMesh& tm = *parts_[p];
@@ -582,11 +605,16 @@ private:
         while(!stack.empty()) {
           const std::size_t g = stack.back();
           stack.pop_back();
-          for(const auto& nb : fans_[g])
-            if(component_[nb.first] == none_) {
-              component_[nb.first] = c;
-              stack.push_back(nb.first);
+          auto visit = [&](std::size_t w) {
+            if(component_[w] == none_) {
+              component_[w] = c;
+              stack.push_back(w);
             }
+          };
+          for(const auto& nb : fans_[g])
+            visit(nb.first);
+          for(std::size_t w : weld_members_[weld_[g]]) // the sheets of a junction are one component
+            visit(w);
         }
       }
       for(auto f : faces(tm))
@@ -594,16 +622,27 @@ private:
     }
     for(std::size_t c = 0; c < component_faces.size(); ++c) {
       const std::size_t p = component_part_[c];
-      trees_.emplace_back(std::make_unique<Tree>(component_faces[c].begin(), component_faces[c].end(), *parts_[p], vpms_[p]));
+      trees_.emplace_back(std::make_unique<Tree>(component_faces[c].begin(), component_faces[c].end(), *parts_[p],
+                                                 Original_point_map{&p0_, &index_[p]}));
       trees_.back()->accelerate_distance_queries();
     }
   }
 
+  // the one-rings (and their welded copies) of both ends of a link are not linked again
   void block_ring(std::size_t g, std::vector<char>& blocked) const
   {
-    blocked[g] = 1;
-    for(const auto& nb : fans_[g])
-      blocked[nb.first] = 1;
+    for(std::size_t w : weld_members_[weld_[g]]) {
+      blocked[w] = 1;
+      for(const auto& nb : fans_[w])
+        for(std::size_t x : weld_members_[weld_[nb.first]])
+          blocked[x] = 1;
+    }
+  }
+  void block_link(const Link& l, std::vector<char>& blocked) const
+  {
+    block_ring(l.a, blocked);
+    for(std::size_t t : l.targets)
+      block_ring(t, blocked);
   }
 
   template <class Face>
@@ -704,7 +743,7 @@ private:
     std::vector<Eigen::Triplet<double> > t;
     fan_rows_.clear();
     constraint_rows_.clear();
-    link_row_.assign(links_.size(), 0);
+    link_row_.assign(links_.size(), none_);
     delta_.clear();
     std::size_t row = 0;
     for(std::size_t g = 0; g < n; ++g) {
@@ -769,7 +808,7 @@ private:
   }
 
   std::vector<TriangleMesh*> parts_;
-  std::vector<VertexPointMap> vpms_;
+  std::vector<typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type> vpms_;
   std::vector<std::map<vertex_descriptor, std::size_t> > index_;
   std::vector<Vertex> owner_;
   std::vector<Eigen::Vector3d> p0_;
@@ -782,6 +821,7 @@ private:
   std::vector<Link> links_;
   std::vector<std::unique_ptr<Tree> > trees_;
   std::vector<std::size_t> component_, component_part_;
+  std::vector<std::vector<std::size_t> > weld_members_;
 
   // the system
   bool built_ = false, factorized_ = false;

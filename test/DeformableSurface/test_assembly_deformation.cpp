@@ -48,20 +48,12 @@ Mesh sheet(double x0, double y0, double z, double a, double b, int nu, int nv, b
 
 double dist(const Point& a, const Point& b) { return std::sqrt(CGAL::squared_distance(a, b)); }
 
-std::vector<Point> positions(const Mesh& m)
-{
-  std::vector<Point> out;
-  for(VD v : vertices(m))
-    out.push_back(m.point(v));
-  return out;
-}
-
 } // namespace
 
 TEST_CASE("no motion leaves the mesh; a rigid motion of all handles moves it rigidly", "[assembly_deformation]")
 {
   Mesh m = ds_test::icosphere<K>(3);
-  const std::vector<Point> before = positions(m);
+  const std::vector<Point> before = ds_test::positions(m);
   {
     Deformation d(m);
     d.insert_fixed_vertices_if([](const Point& p) { return p.z() < -0.6; });
@@ -103,7 +95,7 @@ TEST_CASE("a form feature keeps its shape exactly; a second move needs no refact
   d.insert_handle_vertices_if([](const Point& p) { return p.x() > 1.95; });
   d.add_form_feature(feature);
   REQUIRE(d.preprocess());
-  const std::vector<Point> before = positions(m);
+  const std::vector<Point> before = ds_test::positions(m);
   d.set_handle_transformation(Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY())), Vector(0, 0, 0.6));
   d.deform();
   CHECK(d.number_of_factorizations() == 1);
@@ -112,17 +104,26 @@ TEST_CASE("a form feature keeps its shape exactly; a second move needs no refact
       REQUIRE(std::abs(dist(m.point(a.vertex), m.point(b.vertex)) - dist(before[std::size_t(a.vertex)], before[std::size_t(b.vertex)])) < 1e-9);
   // the surface did bend there: the feature moved up
   CHECK(m.point(feature.front().vertex).z() > 0.1);
-  // a second move: back-substitutions only
+  // a second move: back-substitutions only, and the same result as a fresh deformation
   d.set_handle_transformation(Vector(0, 0.3, -0.4));
   d.deform();
   CHECK(d.number_of_factorizations() == 1);
   CHECK(m.point(VD(40)).y() == Approx(0.3).margin(0.02)); // the handle corner (2, 0) followed
+  Mesh fresh = sheet(0, 0, 0, 2, 1, 40, 20);
+  Deformation e(fresh);
+  e.insert_fixed_vertices_if([](const Point& p) { return p.x() < 0.05; });
+  e.insert_handle_vertices_if([](const Point& p) { return p.x() > 1.95; });
+  e.add_form_feature(feature);
+  e.set_handle_transformation(Vector(0, 0.3, -0.4));
+  e.deform();
+  for(VD v : vertices(m))
+    REQUIRE(dist(m.point(v), fresh.point(v)) < 1e-12);
 }
 
 TEST_CASE("a link carries a disconnected part along; an unlinked part stays", "[assembly_deformation]")
 {
   std::vector<Mesh> parts{sheet(0, 0, 0, 2, 1, 20, 10), sheet(0, 0, 0.1, 2, 1, 20, 10), sheet(0, 0, -0.5, 2, 1, 20, 10)};
-  const std::vector<Point> floating = positions(parts[2]);
+  const std::vector<Point> floating = ds_test::positions(parts[2]);
   Deformation d(parts);
   d.insert_fixed_vertices_if([](const Point& p) { return p.x() < 0.05 && p.z() == 0; });
   d.insert_handle_vertices_if([](const Point& p) { return p.x() > 1.95 && p.z() == 0; });
@@ -134,6 +135,20 @@ TEST_CASE("a link carries a disconnected part along; an unlinked part stays", "[
   const std::size_t links = d.add_links_in_region(region, 0.15);
   CHECK(links > 10);
   CHECK(links < region.size()); // one-ring neighbours of linked vertices are skipped
+  {
+    // the detection uses the original positions, also after a deformation
+    std::vector<Mesh> copy{parts[0], parts[1], parts[2]};
+    Deformation c(copy);
+    c.insert_fixed_vertices_if([](const Point& p) { return p.x() < 0.05 && p.z() == 0; });
+    c.insert_handle_vertices_if([](const Point& p) { return p.x() > 1.95 && p.z() == 0; });
+    c.set_handle_transformation(Vector(0, 0, 5));
+    c.deform();
+    std::vector<PV> region1;
+    for(VD v : vertices(copy[1]))
+      if(copy[1].point(v).x() > 1.0)
+        region1.push_back(PV{1, v});
+    CHECK(c.add_links_in_region(region1, 0.15) == links);
+  }
   const double angle = 0.6;
   d.set_handle_transformation(Eigen::Quaterniond(Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitY())), Vector(0, 0, 0.8));
   const DS::Assembly_deformation_report r = d.deform();
@@ -187,6 +202,7 @@ TEST_CASE("bad input gets a clear error", "[assembly_deformation]")
   CHECK_THROWS_WITH(d.insert_handle_vertices(std::vector<PV>{PV{3, VD(0)}}), Catch::Contains("no part 3"));
   CHECK_THROWS_WITH(d.add_link(PV{0, VD(0)}, PV{0, VD(0)}), Catch::Contains("itself"));
   CHECK_THROWS_WITH(d.add_link(PV{0, VD(0)}, {PV{0, VD(1)}, PV{0, VD(2)}}, {0.5, 0.6}), Catch::Contains("sum to 1"));
+  CHECK_THROWS_WITH(d.add_link(PV{0, VD(0)}, {PV{0, VD(1)}, PV{0, VD(2)}}, {1.5, -0.5}), Catch::Contains("[0, 1]"));
   CHECK_THROWS_WITH(d.add_form_feature(std::vector<PV>{}), Catch::Contains("no vertex"));
   d.add_form_feature(std::vector<PV>{PV{0, VD(0)}, PV{0, VD(1)}});
   CHECK_THROWS_WITH(d.add_form_feature(std::vector<PV>{PV{0, VD(1)}}), Catch::Contains("already in a form feature"));
@@ -215,14 +231,26 @@ TEST_CASE("bad input gets a clear error", "[assembly_deformation]")
   CHECK(r.free_parts == 1);
   CHECK(r.moved_vertices == 9);
   CHECK(two[1].point(VD(0)) == Point(0, 0, 1));
+  // a link inside a free group: the group stays free, the link is not solved
+  std::vector<Mesh> three{sheet(0, 0, 0, 1, 1, 2, 2), sheet(0, 0, 1, 1, 1, 2, 2), sheet(0, 0, 2, 1, 1, 2, 2)};
+  Deformation u(three);
+  u.insert_handle_vertices(std::vector<PV>{PV{0, VD(0)}});
+  u.add_link(PV{1, VD(0)}, PV{2, VD(0)});
+  u.set_handle_transformation(Vector(0, 0, 1));
+  CHECK(u.deform().free_parts == 1);
+  CHECK(three[2].point(VD(0)) == Point(0, 0, 2));
+  // a region with a bad vertex adds no link and leaves the deformation usable
+  CHECK_THROWS_WITH(u.add_links_in_region(std::vector<PV>{PV{1, VD(0)}, PV{1, VD(100000)}}, 2.0), Catch::Contains("not a vertex"));
+  CHECK(u.number_of_links() == 1);
+  u.deform();
 }
 
 TEST_CASE("vertex, edge and face links carry a part rigidly under a rigid motion", "[assembly_deformation]")
 {
   // part 1 floats above part 0, offset so that its vertices are above edges and faces of part 0
   std::vector<Mesh> parts{sheet(0, 0, 0, 1, 1, 4, 4), sheet(0.05, 0.1, 0.2, 1, 1, 4, 4)};
-  const std::vector<Point> before1 = positions(parts[1]);
-  const std::vector<Point> before0 = positions(parts[0]);
+  const std::vector<Point> before1 = ds_test::positions(parts[1]);
+  const std::vector<Point> before0 = ds_test::positions(parts[0]);
   Deformation d(parts);
   std::vector<PV> all0;
   for(VD v : vertices(parts[0]))

@@ -17,6 +17,16 @@ namespace ds_test {
 
 inline std::string data_path(const std::string& relative) { return std::string(DS_DATA_DIR) + "/" + relative; }
 
+/// The positions of the vertices of `m`, in the order of its vertices.
+template <class Mesh>
+std::vector<typename Mesh::Point> positions(const Mesh& m)
+{
+  std::vector<typename Mesh::Point> out;
+  for(auto v : m.vertices())
+    out.push_back(m.point(v));
+  return out;
+}
+
 /// The unit square [0, 1]^2 in z = 0 with n x n vertices, each cell split along the diagonal from
 /// (i, j) to (i + 1, j + 1).
 template <class Mesh>

@@ -46,14 +46,6 @@ typename M::Vertex_index extreme_vertex(const M& m, int axis, bool largest)
   return best;
 }
 
-std::vector<Point> positions(const Mesh& m)
-{
-  std::vector<Point> out;
-  for(VD v : vertices(m))
-    out.push_back(m.point(v));
-  return out;
-}
-
 } // namespace
 
 TEMPLATE_TEST_CASE("one curve: the handle lands at P(1), the farthest vertex stays, s animates", "[rubber_sweeper]",
@@ -127,7 +119,7 @@ TEST_CASE("locked vertices and the boundary constraint hold", "[rubber_sweeper]"
     if(dist(m.point(v), Point(0.5, 0.5, 0)) < 1e-9)
       centre = v;
   const Spline up(std::vector<Point>{Point(0.5, 0.5, 0), Point(0.5, 0.6, 0.3), Point(0.5, 0.5, 0.6)});
-  const std::vector<Point> before = positions(m);
+  const std::vector<Point> before = ds_test::positions(m);
 
   SECTION("without constraint the border moves")
   {
@@ -201,7 +193,7 @@ TEST_CASE("two symmetric curves give a symmetric result", "[rubber_sweeper]")
       m.point(w) = CGAL::ORIGIN + d / std::sqrt(d.squared_length());
     }
   }
-  const std::vector<Point> before = positions(m);
+  const std::vector<Point> before = ds_test::positions(m);
   auto mirror = [](const Point& p) { return Point(-p.x(), p.y(), p.z()); };
   std::vector<VD> twin(num_vertices(m));
   for(VD v : vertices(m)) {
@@ -236,7 +228,7 @@ TEST_CASE("adaptive subdivision leaves no deformed edge above the threshold and 
   Mesh m = ds_test::icosphere<K>(2);
   const std::size_t n0 = num_vertices(m);
   const VD h = extreme_vertex(m, 2, true);
-  const std::vector<Point> before = positions(m);
+  const std::vector<Point> before = ds_test::positions(m);
   DS::Rubber_sweeper_deformation_3<Mesh> sweeper(m);
   sweeper.add_handle(h, Spline(std::vector<Point>{m.point(h), Point(0.2, 0, 1.8), Point(0.8, 0, 2.5)}),
                      DS::parameters::index_factor(4.0));
@@ -278,7 +270,7 @@ TEST_CASE("regions of interest: by distance, by segmentation; Euclidean distance
   {
     Mesh m = ds_test::unit_square_sheet<Mesh>(21);
     const VD centre(220);
-    const std::vector<Point> before = positions(m);
+    const std::vector<Point> before = ds_test::positions(m);
     DS::Rubber_sweeper_deformation_3<Mesh> sweeper(m);
     const std::size_t i = sweeper.add_handle(centre, Spline(std::vector<Point>{m.point(centre), Point(0.5, 0.5, 0.4)}),
                                              DS::parameters::region_of_interest_distance(0.31));
@@ -303,7 +295,7 @@ TEST_CASE("regions of interest: by distance, by segmentation; Euclidean distance
     for(auto f : faces(m))
       if(get(patch, f) == 0)
         upper.push_back(f);
-    const std::vector<Point> before = positions(m);
+    const std::vector<Point> before = ds_test::positions(m);
     DS::Rubber_sweeper_deformation_3<Mesh> sweeper(m);
     const std::size_t i = sweeper.add_handle(top, Spline(std::vector<Point>{m.point(top), Point(0.3, 0, 1.6)}));
     sweeper.set_region_of_interest(i, upper);
@@ -343,7 +335,7 @@ TEST_CASE("regions of interest: by distance, by segmentation; Euclidean distance
     Mesh other = ds_test::icosphere<K>(2, 1, Point(2.5, 0, 0));
     m.join(other);
     const VD h = extreme_vertex(m, 0, false);
-    const std::vector<Point> before = positions(m);
+    const std::vector<Point> before = ds_test::positions(m);
     const Spline path(std::vector<Point>{m.point(h), m.point(h) + Vector(-1, 0, 0)});
     for(DS::Distance_metric metric : {DS::Distance_metric::TOPOLOGICAL, DS::Distance_metric::EUCLIDEAN}) {
       Mesh copy = m;
@@ -412,7 +404,7 @@ TEST_CASE("trajectories: splines interpolate or smooth, sketches are simplified,
     sweeper.add_handle(h, arc, DS::parameters::moving_frame(k ? DS::Moving_frame::FRENET : DS::Moving_frame::ROTATION_MINIMIZING));
     sweeper.deform();
     CHECK(dist(m.point(h), Point(-1, 0, 0)) < 1e-12);
-    result[k] = positions(m);
+    result[k] = ds_test::positions(m);
   }
   double differ = 0;
   for(std::size_t i = 0; i < result[0].size(); ++i)
@@ -463,7 +455,7 @@ TEST_CASE("the smooth sweeping function: equal to the power function half way, f
 TEST_CASE("bad input gets a clear error and leaves the mesh as it was", "[rubber_sweeper]")
 {
   Mesh m = ds_test::icosphere<K>(1);
-  const std::vector<Point> before = positions(m);
+  const std::vector<Point> before = ds_test::positions(m);
   const VD h(0);
   const Spline good(std::vector<Point>{m.point(h), Point(2, 2, 2)});
   DS::Rubber_sweeper_deformation_3<Mesh> sweeper(m);
@@ -484,7 +476,7 @@ TEST_CASE("bad input gets a clear error and leaves the mesh as it was", "[rubber
   CHECK_THROWS_WITH(sweeper.set_index_factor(3, 1.0), Catch::Contains("no handle 3"));
   CHECK_THROWS_WITH(sweeper.insert_locked_vertex(h), Catch::Contains("handle"));
   CHECK_THROWS_WITH(sweeper.refine(-1.0), Catch::Contains("maximum_edge_length"));
-  CHECK(positions(m) == before);
+  CHECK(ds_test::positions(m) == before);
 
   Mesh empty;
   CHECK_THROWS_WITH(DS::Rubber_sweeper_deformation_3<Mesh>(empty), Catch::Contains("no vertex"));
@@ -501,11 +493,11 @@ TEST_CASE("bad input gets a clear error and leaves the mesh as it was", "[rubber
   CHECK_THROWS_WITH(on_quads.refine(0.1), Catch::Contains("not a triangle mesh"));
   // the free function checks before it deforms
   Mesh quads2 = quads;
-  const std::vector<Point> quads_before = positions(quads2);
+  const std::vector<Point> quads_before = ds_test::positions(quads2);
   CHECK_THROWS_WITH(DS::deform_by_rubber_sweeper(quads2, Spline(std::vector<Point>{quads2.point(VD(0)), Point(3, 3, 3)}),
                                                  DS::parameters::maximum_edge_length(0.1)),
                     Catch::Contains("not a triangle mesh"));
-  CHECK(positions(quads2) == quads_before);
+  CHECK(ds_test::positions(quads2) == quads_before);
   // a handle on the border that the boundary constraint holds is refused, in either order
   Mesh open = ds_test::unit_square_sheet<Mesh>(5);
   DS::Rubber_sweeper_deformation_3<Mesh> constrained(open, DS::parameters::boundary_constraint(true));
@@ -524,7 +516,7 @@ TEST_CASE("the free function bends a finger of CGAL's hand", "[rubber_sweeper]")
 {
   Mesh m;
   REQUIRE(CGAL::IO::read_polygon_mesh(ds_test::data_path("meshes/hand.off"), m));
-  const std::vector<Point> before = positions(m);
+  const std::vector<Point> before = ds_test::positions(m);
   const VD tip = extreme_vertex(m, 2, true); // the tip of the longest finger
   const Point p0 = m.point(tip);
   const Spline bend(std::vector<Point>{p0, p0 + Vector(0, 0.02, 0.08), p0 + Vector(0, -0.05, 0.15)});
