@@ -179,8 +179,9 @@ TEST_CASE("a T-shaped non-manifold shell keeps the angle between its sheets", "[
   // along the junction: the rib's direction (junction to the vertex above) against the base's normal
   double worst = 0;
   for(int i = 2; i <= 18; ++i) {
-    const VD on_rib{std::size_t(i)}, above{std::size_t(i + 21)};
-    const VD base{std::size_t(20 + 41 * i)}, next_x{std::size_t(21 + 41 * i)}, next_y{std::size_t(20 + 41 * (i + 1))};
+    const auto at = [](int k) { return VD(Mesh::size_type(k)); };
+    const VD on_rib = at(i), above = at(i + 21);
+    const VD base = at(20 + 41 * i), next_x = at(21 + 41 * i), next_y = at(20 + 41 * (i + 1));
     const Vector up = parts[1].point(above) - parts[1].point(on_rib);
     const Vector n = CGAL::cross_product(parts[0].point(next_x) - parts[0].point(base), parts[0].point(next_y) - parts[0].point(base));
     REQUIRE(dist(parts[1].point(on_rib), parts[0].point(base)) < 1e-9); // still welded
