@@ -12,6 +12,7 @@
 #include "bench_support.h"
 
 #include <DeformableSurface/assembly_deformation.h>
+#include <DeformableSurface/internal/lagrangian_system.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -37,27 +38,24 @@ using VD = Mesh::Vertex_index;
 
 namespace {
 
-// |L p_i| (cotangent weights, unnormalized) per vertex
+// |L p_i| per vertex, L the package's cotangent Laplacian (the rows the deformation keeps)
 std::vector<double> curvature_normal_lengths(const Mesh& m)
 {
-  std::vector<Eigen::Vector3d> acc(num_vertices(m), Eigen::Vector3d::Zero());
-  auto P = [&](VD v) { return Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z()); };
+  DS::internal::Coords x(Eigen::Index(num_vertices(m)), 3);
+  for(VD v : vertices(m))
+    x.row(Eigen::Index(v)) << m.point(v).x(), m.point(v).y(), m.point(v).z();
+  std::vector<std::array<std::size_t, 3> > triangles;
   for(auto f : faces(m)) {
-    VD c[3];
+    std::array<std::size_t, 3> t;
     int k = 0;
     for(VD v : vertices_around_face(halfedge(f, m), m))
-      c[k++] = v;
-    for(int o = 0; o < 3; ++o) {
-      const VD i = c[(o + 1) % 3], j = c[(o + 2) % 3];
-      const Eigen::Vector3d e1 = P(i) - P(c[o]), e2 = P(j) - P(c[o]);
-      const double w = 0.5 * e1.dot(e2) / e1.cross(e2).norm();
-      acc[std::size_t(i)] += w * (P(i) - P(j));
-      acc[std::size_t(j)] += w * (P(j) - P(i));
-    }
+      t[std::size_t(k++)] = std::size_t(v);
+    triangles.push_back(t);
   }
+  const DS::internal::Coords lx = DS::internal::mesh_laplacian(x, triangles, true, "bench_deformation").second * x;
   std::vector<double> out;
-  for(const auto& a : acc)
-    out.push_back(a.norm());
+  for(Eigen::Index i = 0; i < lx.rows(); ++i)
+    out.push_back(lx.row(i).norm());
   return out;
 }
 

@@ -7,6 +7,7 @@
 /// by links, rigid form features, non-manifold shells as sheets sharing their junction vertices.
 
 #include <DeformableSurface/internal/checks.h>
+#include <DeformableSurface/internal/lagrangian_system.h>
 #include <DeformableSurface/internal/union_find.h>
 #include <DeformableSurface/named_parameters.h>
 
@@ -511,8 +512,9 @@ private:
       internal::throw_invalid_argument(where, "the assembly has no vertex");
     role_.assign(p0_.size(), FREE);
     feature_.assign(p0_.size(), none_);
-    // the fans: the cotangent Laplacian of each vertex over the faces of its part
-    fans_.resize(p0_.size());
+    // the fans: the cotangent Laplacian of each vertex over the faces of its own part (the
+    // package's mesh_laplacian(): L_ij = -(cot a_ij + cot b_ij) / 2)
+    std::vector<std::array<std::size_t, 3> > triangles;
     for(std::size_t p = 0; p < parts_.size(); ++p) {
       const TriangleMesh& tm = *parts_[p];
       for(auto f : faces(tm)) {
@@ -523,15 +525,13 @@ private:
         const Eigen::Vector3d e1 = p0_[g[1]] - p0_[g[0]], e2 = p0_[g[2]] - p0_[g[0]];
         if(!(e1.cross(e2).norm() > 1e-12 * e1.norm() * e2.norm())) // an angle below 1e-12 (or a zero side)
           internal::throw_invalid_argument(where, "part " + std::to_string(p) + " has a degenerate face");
-        for(int c = 0; c < 3; ++c) {
-          const std::size_t o = g[std::size_t(c)], i = g[std::size_t((c + 1) % 3)], j = g[std::size_t((c + 2) % 3)];
-          const Eigen::Vector3d e1 = p0_[i] - p0_[o], e2 = p0_[j] - p0_[o];
-          const double w_ij = 0.5 * e1.dot(e2) / e1.cross(e2).norm(); // cot / 2
-          fans_[i][j] += w_ij;
-          fans_[j][i] += w_ij;
-        }
+        triangles.push_back(g);
       }
     }
+    internal::Coords x(Eigen::Index(p0_.size()), 3);
+    for(std::size_t g = 0; g < p0_.size(); ++g)
+      x.row(Eigen::Index(g)) = p0_[g].transpose();
+    laplacian_ = internal::mesh_laplacian(x, triangles, true, where).second;
     // weld the coincident vertices (junctions of non-manifold shells)
     std::map<std::array<double, 3>, std::size_t> first;
     weld_.resize(p0_.size());
@@ -611,8 +611,7 @@ private:
               stack.push_back(w);
             }
           };
-          for(const auto& nb : fans_[g])
-            visit(nb.first);
+          for_each_neighbour(g, [&](std::size_t j, double) { visit(j); });
           for(std::size_t w : weld_members_[weld_[g]]) // the sheets of a junction are one component
             visit(w);
         }
@@ -628,14 +627,24 @@ private:
     }
   }
 
+  // f(j, w) for each neighbour j of g in its fan, w = (cot a_gj + cot b_gj) / 2
+  template <class F>
+  void for_each_neighbour(std::size_t g, const F& f) const
+  {
+    for(Eigen::SparseMatrix<double>::InnerIterator it(laplacian_, Eigen::Index(g)); it; ++it)
+      if(std::size_t(it.row()) != g)
+        f(std::size_t(it.row()), -it.value());
+  }
+
   // the one-rings (and their welded copies) of both ends of a link are not linked again
   void block_ring(std::size_t g, std::vector<char>& blocked) const
   {
     for(std::size_t w : weld_members_[weld_[g]]) {
       blocked[w] = 1;
-      for(const auto& nb : fans_[w])
-        for(std::size_t x : weld_members_[weld_[nb.first]])
+      for_each_neighbour(w, [&](std::size_t j, double) {
+        for(std::size_t x : weld_members_[weld_[j]])
           blocked[x] = 1;
+      });
     }
   }
   void block_link(const Link& l, std::vector<char>& blocked) const
@@ -695,8 +704,7 @@ private:
     internal::Union_find groups(n);
     for(std::size_t g = 0; g < n; ++g) {
       groups.unite(g, uf.find(g));
-      for(const auto& nb : fans_[g])
-        groups.unite(g, nb.first);
+      for_each_neighbour(g, [&](std::size_t j, double) { groups.unite(g, j); });
     }
     for(const Link& l : links_)
       for(std::size_t t : l.targets)
@@ -747,20 +755,22 @@ private:
     delta_.clear();
     std::size_t row = 0;
     for(std::size_t g = 0; g < n; ++g) {
-      if(unknown_[g] == none_ || fans_[g].empty())
+      if(unknown_[g] == none_)
         continue;
       Fan_row f;
       f.row = row;
       f.center = g;
       Eigen::Vector3d delta = Eigen::Vector3d::Zero();
       std::map<std::size_t, double> coef;
-      for(const auto& [j, w] : fans_[g]) {
+      for_each_neighbour(g, [&](std::size_t j, double w) {
         f.sum += w;
         f.neighbours.emplace_back(j, w);
         delta += w * (p0_[g] - p0_[j]);
         coef[unknown_[g]] += w;
         coef[unknown_[j]] -= w;
-      }
+      });
+      if(f.neighbours.empty()) // a vertex without faces has no fan
+        continue;
       for(const auto& [k, w] : coef)
         if(w != 0)
           t.emplace_back(Eigen::Index(row), Eigen::Index(k), w);
@@ -812,7 +822,7 @@ private:
   std::vector<std::map<vertex_descriptor, std::size_t> > index_;
   std::vector<Vertex> owner_;
   std::vector<Eigen::Vector3d> p0_;
-  std::vector<std::map<std::size_t, double> > fans_;
+  Eigen::SparseMatrix<double> laplacian_; // the fans' cotangent Laplacian (symmetric), over all parts
   std::vector<std::size_t> weld_;
   std::size_t welded_ = 0;
   std::vector<unsigned char> role_;

@@ -6,6 +6,7 @@
 /// Marker-controlled segmentation of a mesh whose boundaries fall on concave creases.
 
 #include <DeformableSurface/internal/checks.h>
+#include <DeformableSurface/internal/vec3.h>
 #include <DeformableSurface/named_parameters.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -15,7 +16,6 @@
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/property_map.h>
 
-#include <array>
 #include <cmath>
 #include <cstddef>
 #include <queue>
@@ -39,33 +39,20 @@ struct Segmentation_report
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-template <class Point>
-std::array<double, 3> to_array_3(const Point& p)
-{
-  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-}
-
 // The concavity of the interior edge of `h`: the angle between the normals of its two faces when the
 // far vertex of the other face is above the plane of face(h) (a valley), 0 on convex and flat edges.
 template <class Mesh, class VPM>
 double edge_concavity(typename boost::graph_traits<Mesh>::halfedge_descriptor h, const Mesh& m, const VPM& vpm)
 {
-  using A = std::array<double, 3>;
-  auto sub = [](const A& a, const A& b) { return A{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
-  auto cross = [](const A& a, const A& b) {
-    return A{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-  };
-  auto dot = [](const A& a, const A& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
   const auto o = opposite(h, m);
-  const A p = to_array_3(get(vpm, source(h, m))), q = to_array_3(get(vpm, target(h, m)));
-  const A r = to_array_3(get(vpm, target(next(h, m), m))), s = to_array_3(get(vpm, target(next(o, m), m)));
-  const A n1 = cross(sub(q, p), sub(r, p)); // normal of face(h)
-  const A n2 = cross(sub(p, q), sub(s, q)); // normal of face(o)
-  const double l1 = std::sqrt(dot(n1, n1)), l2 = std::sqrt(dot(n2, n2));
-  if(!(l1 > 0) || !(l2 > 0))
+  const Vec3 p = vec3_of(get(vpm, source(h, m))), q = vec3_of(get(vpm, target(h, m)));
+  const Vec3 r = vec3_of(get(vpm, target(next(h, m), m))), s = vec3_of(get(vpm, target(next(o, m), m)));
+  const Vec3 n1 = cross3(q - p, r - p); // normal of face(h)
+  const Vec3 n2 = cross3(p - q, s - q); // normal of face(o)
+  if(!(norm3(n1) > 0) || !(norm3(n2) > 0))
     return 0;
-  const double angle = std::atan2(std::sqrt(dot(cross(n1, n2), cross(n1, n2))), dot(n1, n2));
-  return dot(sub(s, p), n1) > 0 ? angle : 0.0;
+  const double angle = std::atan2(norm3(cross3(n1, n2)), dot3(n1, n2));
+  return dot3(s - p, n1) > 0 ? angle : 0.0;
 }
 
 } // namespace internal

@@ -10,6 +10,7 @@
 #include <DeformableSurface/adaptive_refinement.h>
 #include <DeformableSurface/internal/checks.h>
 #include <DeformableSurface/internal/parallel.h>
+#include <DeformableSurface/internal/vec3.h>
 #include <DeformableSurface/named_parameters.h>
 #include <DeformableSurface/topological_distance.h>
 
@@ -29,7 +30,6 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstddef>
 #include <iterator>
@@ -88,30 +88,6 @@ struct Rubber_sweep_refinement_report
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-
-// A point or vector in double precision (a struct, so that its operators are found by ADL).
-struct Vec3
-{
-  double c[3];
-  double& operator[](std::size_t i) { return c[i]; }
-  double operator[](std::size_t i) const { return c[i]; }
-};
-inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Vec3 operator*(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
-inline double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline Vec3 cross3(const Vec3& a, const Vec3& b)
-{
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline double norm3(const Vec3& a) { return std::sqrt(dot3(a, a)); }
-inline bool finite3(const Vec3& a) { return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]); }
-
-template <class P>
-Vec3 vec3_of(const P& p)
-{
-  return {CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2])};
-}
 
 // A trajectory behind a virtual interface, so that handles of different trajectory types live in
 // one sweeper.
@@ -224,8 +200,6 @@ public:
     f0_ = samples_[0].frame;
   }
 
-  const Vec3& start() const { return p0_; }
-  double length() const { return length_; }
   Moving_frame frame_type() const { return type_; }
   const std::shared_ptr<const Trajectory_base>& curve() const { return curve_; }
 
@@ -1030,7 +1004,8 @@ public:
     preprocess();
     s_ = s;
     const std::size_t n = verts_.size(), k = handles_.size();
-    std::vector<double> moved(n, -1);
+    std::vector<double>& moved = moved_; // kept across passes: no allocation per pass
+    moved.assign(n, -1);
     internal::parallel_for<ConcurrencyTag>(n, [&](std::size_t i) {
       internal::Vec3 acc{0, 0, 0};
       double wsum = 0;
@@ -1433,6 +1408,7 @@ private:
   bool boundary_constraint_ = false;
   Sweeping_function function_ = Sweeping_function::POWER;
   double s_ = 1;
+  std::vector<double> moved_; // per vertex, the last pass's move (-1: not moved)
 };
 
 /*!

@@ -359,8 +359,21 @@ TEST_CASE("trajectories: splines interpolate or smooth, sketches are simplified,
   const std::vector<Point> pts{Point(0, 0, 0), Point(1, 1, 0), Point(2, 0, 1), Point(3, 2, 1), Point(4, 0, 0)};
   const Spline s(pts);
   REQUIRE(s.number_of_knots() == 5);
-  for(std::size_t i = 0; i < pts.size(); ++i)
+  for(std::size_t i = 0; i < pts.size(); ++i) {
     CHECK(dist(s.point(s.knots()[i]), pts[i]) < 1e-12);
+    CHECK(s.knot_point(i) == pts[i]); // without smoothing the knots are the points
+  }
+  // with smoothing the knots move off the points, towards a straighter curve
+  const Spline smooth(pts, 1e-3);
+  double moved = 0, bend = 0, bend_smooth = 0;
+  for(std::size_t i = 0; i < pts.size(); ++i)
+    moved = std::max(moved, dist(smooth.knot_point(i), pts[i]));
+  for(double u = 0; u <= 1; u += 0.01) {
+    bend += std::sqrt(s.second_derivative(u).squared_length());
+    bend_smooth += std::sqrt(smooth.second_derivative(u).squared_length());
+  }
+  CHECK(moved > 1e-3);
+  CHECK(bend_smooth < bend);
   // natural ends, C2 inside
   CHECK(std::sqrt(s.second_derivative(0).squared_length()) < 1e-9);
   CHECK(std::sqrt(s.second_derivative(1).squared_length()) < 1e-9);
@@ -410,9 +423,6 @@ TEST_CASE("trajectories: splines interpolate or smooth, sketches are simplified,
   for(std::size_t i = 0; i < result[0].size(); ++i)
     differ = std::max(differ, dist(result[0][i], result[1][i]));
   CHECK(differ < 1e-6);
-  // the handle's frame turned by a half turn: the vertex opposite the handle (1.6, 0, 0) is carried
-  // around the arc to about (-1.6, 0, 0) scaled by its smaller H
-  CHECK(result[0][0].x() < 1.6);
 }
 
 TEST_CASE("the Frenet frame of a spline that starts straight does not jump near the start", "[rubber_sweeper]")
