@@ -1311,15 +1311,15 @@ private:
       } else if(!anchors.empty()) {
         B = distances_from(anchors, label);
       }
-    } else if(boundary_constraint_) {
+    }
+    const std::vector<double>* border_term = B.empty() ? nullptr : &B;
+    if(!label && boundary_constraint_) { // the mesh border's distances, shared by the handles
       if(boundary_distance_.size() != n) {
         const std::vector<std::size_t> border = border_slots();
         boundary_distance_ = border.empty() ? std::vector<double>(n, inf_) : distances_from(border, nullptr);
       }
-      B = boundary_distance_;
+      border_term = &boundary_distance_;
     }
-    if(!B.empty() && CGAL::is_border(verts_[h.slot], *tm_) && boundary_constraint_)
-      internal::throw_invalid_argument("preprocess", "a handle is on the border held by the boundary constraint");
 
     // the lock terms
     if(lock_distances_.size() != locks_.size()) {
@@ -1328,8 +1328,8 @@ private:
         lock_distances_.push_back(distances_from(term, nullptr));
     }
     std::vector<const std::vector<double>*> terms;
-    if(!B.empty() && std::isfinite(B[h.slot]))
-      terms.push_back(&B);
+    if(border_term && std::isfinite((*border_term)[h.slot]))
+      terms.push_back(border_term);
     for(const std::vector<double>& dl : lock_distances_)
       if(std::isfinite(dl[h.slot]))
         terms.push_back(&dl);
