@@ -75,6 +75,8 @@ CGAL_DS_NAMED_PARAMETER_TAG(vertex_region_map_t, vertex_region_map)
 CGAL_DS_NAMED_PARAMETER_TAG(region_of_interest_distance_t, region_of_interest_distance)
 CGAL_DS_NAMED_PARAMETER_TAG(constraint_weight_t, constraint_weight)
 CGAL_DS_NAMED_PARAMETER_TAG(link_weight_t, link_weight)
+CGAL_DS_NAMED_PARAMETER_TAG(number_of_particles_t, number_of_particles)
+CGAL_DS_NAMED_PARAMETER_TAG(particle_output_t, particle_output)
 #undef CGAL_DS_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -106,7 +108,7 @@ CGAL_DS_NAMED_PARAMETER_TAG(link_weight_t, link_weight)
   | `edge_split_visitor(v)` | called as `v(new_vertex, a, b)` for every edge `(a, b)` split, to interpolate vertex properties | the refinements of `subdivision.h` and `adaptive_refinement.h`, `relax_mesh_region()` |
   | `velocity(v)`, `time_step(dt)`, `speed_function(F)` | the speed of a growing front and its explicit time step | `Tangential_flow_reconstruction_3`, `Intelligent_flow_3` (`time_step`) |
   | `target_edge_length(l)`, `collision_distance(d)`, `visited_distance(d)` | the resolution of a reconstruction, how close fronts meet, how close a point is flowed over | `Tangential_flow_reconstruction_3`, `Intelligent_flow_3` (the first two) |
-  | `maximum_gap_size(d)` | gaps of the sampling up to this wide are bridged; wider ones are holes and borders of an open surface | `Tangential_flow_reconstruction_3` |
+  | `maximum_gap_size(d)` | gaps of the sampling up to this wide are bridged; wider ones are holes and borders of an open surface | `Tangential_flow_reconstruction_3`, `Oriented_particle_system_3::triangulate()` (holes of that perimeter at most are filled) |
   | `number_of_seeds(n)`, `number_of_refinement_levels(n)` | seeds growing at once; levels of detail after the initial shape | `Tangential_flow_reconstruction_3`, `Intelligent_flow_3` (the second) |
   | `spatial_scheme(s)`, `narrow_band_width(w)` | the upwind scheme of a level set and the half width of its narrow band, in cells | `Level_set_2`, `Level_set_3` |
   | `cfl_number(c)`, `convergence_tolerance(t)` | the fraction of the stable time step taken; the front change (RMS, in cells per step) under which a level set is stationary | `Level_set_2`, `Level_set_3`, `Intelligent_flow_3` |
@@ -124,6 +126,7 @@ CGAL_DS_NAMED_PARAMETER_TAG(link_weight_t, link_weight)
   | `index_factor(alpha)`, `sweeping_function(f)`, `moving_frame(f)` | how concentrated a sweep is around its handle, the form of the sweeping parameter (`Sweeping_function`), the frame that the trajectory carries (`Moving_frame`) | `deform_by_rubber_sweeper()` |
   | `boundary_constraint(b)`, `region_of_interest_distance(d)` | whether the border of an open surface stays; the distance from the handle beyond which nothing moves | `Rubber_sweeper_deformation_3`, `deform_by_rubber_sweeper()` |
   | `constraint_weight(w)`, `link_weight(w)` | the weights of the fixed and handle positions and rotations, and of the links between parts | `Assembly_deformation_3` |
+  | `number_of_particles(n)`, `particle_output(out)` | about how many particles cover the data (it sets their spacing); where the fitted particles go | `fit_oriented_particles()` |
 */
 namespace parameters {
 
@@ -213,6 +216,8 @@ CGAL_DS_NAMED_PARAMETER(vertex_region_map_t, vertex_region_map)
 CGAL_DS_NAMED_PARAMETER(region_of_interest_distance_t, region_of_interest_distance)
 CGAL_DS_NAMED_PARAMETER(constraint_weight_t, constraint_weight)
 CGAL_DS_NAMED_PARAMETER(link_weight_t, link_weight)
+CGAL_DS_NAMED_PARAMETER(number_of_particles_t, number_of_particles)
+CGAL_DS_NAMED_PARAMETER(particle_output_t, particle_output)
 /// \endcond
 
 } // namespace parameters

@@ -41,6 +41,7 @@ ds_add_test(test_topological_distance)
 ds_add_test(test_mesh_segmentation)
 ds_add_test(test_rubber_sweeper)
 ds_add_test(test_assembly_deformation)
+ds_add_test(test_oriented_particles)
 
 # The installed package works for a consumer: install into a scratch prefix, then configure and
 # build a small out-of-tree project that calls find_package(DeformableSurface).
