@@ -3,10 +3,14 @@
 
     render.py INPUT OUTPUT.png [--view ELEV,AZIM] [--wireframe] [--color normal|height|uniform]
               [--size W,H] [--title TEXT] [--point-size S] [--no-highlight] [--zoom Z]
+              [--particles axes|discs] [--particle-size L]
 
 Meshes are flat-shaded with a light at the camera; boundary edges (used by one face) are drawn in
 red and non-manifold edges (used by three faces or more) in blue, over the faces, unless --no-highlight. Point sets
-are coloured by their normals (when the file has them), by height, or uniformly. Uses Debian's
+are coloured by their normals (when the file has them), by height, or uniformly; a point set with
+normals can also be drawn as oriented particles, each as its local frame (--particles axes: the
+normal in blue, two tangent axes in red and green) or as a small disc in its tangent plane
+(--particles discs), as in Szeliski and Tonnesen's figures. Uses Debian's
 python3-matplotlib; run it with /usr/bin/python3.
 """
 import argparse
@@ -181,6 +185,9 @@ def main(argv):
     ap.add_argument("--point-size", type=float, default=0.0, help="marker size (default: from the number of points)")
     ap.add_argument("--no-highlight", action="store_true")
     ap.add_argument("--zoom", type=float, default=1.2, help="magnification of the bounding cube")
+    ap.add_argument("--particles", choices=["axes", "discs"], help="draw a point set with normals as oriented particles")
+    ap.add_argument("--particle-size", type=float, default=0.0,
+                    help="the axis length or disc radius (default: half the median spacing)")
     args = ap.parse_args(argv)
 
     try:
@@ -219,6 +226,33 @@ def main(argv):
                 ax.add_collection3d(Line3DCollection([verts[list(e)] for e in boundary], colors="red", linewidths=1.2, zorder=3))
             if nonmanifold:
                 ax.add_collection3d(Line3DCollection([verts[list(e)] for e in nonmanifold], colors="blue", linewidths=2.0, zorder=4))
+    elif args.particles:
+        if normals is None:
+            print(f"render.py: --particles needs normals in {args.input}", file=sys.stderr)
+            return 1
+        ln = np.linalg.norm(normals, axis=1)
+        ln[ln == 0] = 1
+        n = normals / ln[:, None]
+        # a tangent frame per particle: u perpendicular to n, v = n x u
+        helper = np.where(np.abs(n[:, :1]) < 0.9, np.array([[1.0, 0, 0]]), np.array([[0, 1.0, 0]]))
+        u = np.cross(n, helper)
+        u /= np.linalg.norm(u, axis=1)[:, None]
+        v = np.cross(n, u)
+        size = args.particle_size
+        if size <= 0:
+            d = np.sort(np.linalg.norm(verts[:, None, :] - verts[None, ::max(1, len(verts) // 400), :], axis=2), axis=0)
+            size = 0.5 * float(np.median(d[1])) if len(verts) > 1 else 1.0
+        if args.particles == "axes":
+            for axis, colour in ((u, "tab:red"), (v, "tab:green"), (n, "tab:blue")):
+                segs = np.stack([verts, verts + size * axis], axis=1)
+                ax.add_collection3d(Line3DCollection(segs, colors=colour, linewidths=0.8))
+        else:
+            t = np.linspace(0, 2 * np.pi, 13)[:-1]
+            discs = [p + size * (np.cos(t)[:, None] * a + np.sin(t)[:, None] * b) for p, a, b in zip(verts, u, v)]
+            shade = np.abs(n @ eye)
+            base = np.array([0.45, 0.65, 0.85])
+            colors = np.clip(0.25 + 0.75 * shade[:, None], 0, 1) * base
+            ax.add_collection3d(Poly3DCollection(discs, facecolors=colors, edgecolors=(0.1, 0.1, 0.1, 0.4), linewidths=0.2))
     else:
         if args.color == "normal" and normals is not None:
             ln = np.linalg.norm(normals, axis=1)

@@ -9,9 +9,10 @@
 // Default: CGAL's kitten.xyz; the particles fit the points (their normals, when the file has
 // them, give the start orientations) and the triangulated particle surface is written (for a
 // closed object such as the kitten, one closed mesh). --fold shows a flat sheet of particles
-// folded instead: its two ends held by springs that move towards each other while a rod-shaped
-// tool pushes its middle down. --particle-file writes the particles with their normals (PLY),
-// which scripts/render.py draws as axes or discs (--particles axes|discs).
+// folded in two instead: its left end held by springs, its right half pulled by springs along a
+// half turn around a rod-shaped tool (3000 steps unless --iterations says otherwise).
+// --particle-file writes the particles with their normals (PLY), which scripts/render.py draws
+// as axes or discs (--particles axes|discs).
 #include "example_clouds.h"
 #include "example_images.h"
 #include "example_support.h"
@@ -63,40 +64,54 @@ std::vector<Point_with_normal> read_points_with_normals(const std::string& input
   return out;
 }
 
-// a sheet of particles on a hexagonal lattice over [0, 1] x [0, 0.6], folded: springs pull its
-// two ends up and towards each other while a rod pushes its middle down; then triangulates it
+// a sheet of particles on a hexagonal lattice over [0, 1] x [0, 0.6], folded in two over a
+// rod-shaped tool under the line x = 0.5: springs hold its left end and pull every particle of its
+// right half along a half turn about the rod, so the sheet wraps around the tool; then triangulated
 std::vector<Point_with_normal> fold_sheet(std::size_t iterations, std::size_t& steps, Mesh& mesh,
                                           DS::Particle_triangulation& triangulation)
 {
   const double h = 1.0 / 30;
   DS::Oriented_particle_parameters prm;
   prm.potential = DS::Lennard_jones_potential::from_minimum(h, 1);
-  prm.coplanarity_weight = 1;
-  prm.cocircularity_weight = 4; // a smooth bend
+  // light damping: the fold is a slow, soft mode next to the stiff pair bonds, and the default
+  // damping (set from the stiffest mode) would make it crawl
+  prm.damping = 0.02;
   System sheet(prm);
   for(int j = 0; std::sqrt(3.0) / 2 * h * j <= 0.6; ++j)
     for(int i = 0; h * (i + 0.5 * (j % 2)) <= 1.0; ++i)
       sheet.add_particle(Point(h * (i + 0.5 * (j % 2)), std::sqrt(3.0) / 2 * h * j, 0), Vector(0, 0, 1));
+  const double rod = 0.08, axis_z = -(rod + 0.5 * h); // the tool's radius and the height of its axis
+  const double k = 1000;                               // the springs' stiffness
   std::vector<std::size_t> springs;
   std::vector<Point> start;
   for(std::size_t i = 0; i < sheet.number_of_particles(); ++i) {
     const double x = CGAL::to_double(sheet.position(i).x());
-    if(x < 0.07 || x > 0.93) {
-      springs.push_back(sheet.add_spring(i, sheet.position(i), 2000.0));
+    if(x < 0.1 || x > 0.5) {
+      springs.push_back(sheet.add_spring(i, sheet.position(i), k));
       start.push_back(sheet.position(i));
     }
   }
-  const std::size_t tool = sheet.add_tool(Point(0.5, -0.2, 0.1), Point(0.5, 0.8, 0.1), 0.08, 3000.0);
+  sheet.add_tool(Point(0.5, -0.3, axis_z), Point(0.5, 0.9, axis_z), rod, 1e5);
+  const double pi = 3.14159265358979323846;
+  const double turn = 165 * pi / 180;
   DS::Progress_bar_visitor progress(std::cerr, "folding");
   steps = 0;
   for(std::size_t it = 0; it < iterations; ++it) {
-    const double s = std::min(1.0, double(it + 1) / (0.7 * double(iterations))); // the fold, then a rest
-    for(std::size_t k = 0; k < springs.size(); ++k) {
-      const Point& p = start[k];
-      const double side = CGAL::to_double(p.x()) < 0.5 ? 1.0 : -1.0;
-      sheet.set_spring_anchor(springs[k], Point(CGAL::to_double(p.x()) + side * 0.22 * s, p.y(), 0.25 * s));
+    // the right end turns about the rod during the first 80% of the steps, with a smooth start
+    // and stop (the flap's inertia would tear it from a sudden pull), then rests
+    const double t = std::min(1.0, double(it + 1) / (0.8 * double(iterations)));
+    const double angle = turn * t * t * (3 - 2 * t);
+    for(std::size_t s = 0; s < springs.size(); ++s) {
+      const Point& p = start[s];
+      const double x = CGAL::to_double(p.x());
+      if(x < 0.5)
+        continue;
+      // the sheet from the fold line: wound on the rod over the angle, then straight along the tangent
+      const double r = rod + 0.5 * h, arc = x - 0.5;
+      const double a = std::min(angle, arc / r), rest = arc - a * r;
+      const double bx = 0.5 + r * std::sin(a), bz = axis_z + r * std::cos(a);
+      sheet.set_spring_anchor(springs[s], Point(bx + rest * std::cos(a), p.y(), bz - rest * std::sin(a)));
     }
-    sheet.move_tool(tool, Point(0.5, -0.2, 0.1 - 0.35 * s), Point(0.5, 0.8, 0.1 - 0.35 * s));
     const DS::Oriented_particle_step r = sheet.step();
     ++steps;
     DS::Step_report report;
@@ -125,7 +140,7 @@ int main(int argc, char** argv)
   ds_example::Command_line cl(
     "oriented_particles", "[in.xyz|.ply|.off] [out.off] [options]",
     {{"particles", "N", "about how many particles cover the points", "2000"},
-     {"iterations", "N", "the most steps of the dynamics", "400"},
+     {"iterations", "N", "the most steps of the dynamics (--fold: 3000)", "400"},
      {"fold", "", "fold a sheet of particles with springs and a tool instead of fitting points", ""},
      {"particle-file", "FILE", "write the particles with their normals (PLY)", ""},
      {"picture", "FILE", "write a picture of the triangulated particle surface (PNG)", ""},
@@ -135,7 +150,7 @@ int main(int argc, char** argv)
       return EXIT_SUCCESS;
     const ds_example::Thread_limit threads(cl.get_as<int>("threads"));
     const long particles_wanted = cl.get_as<long>("particles");
-    const long iterations = cl.get_as<long>("iterations");
+    const long iterations = cl.has("fold") && !cl.has("iterations") ? 3000 : cl.get_as<long>("iterations");
     if(particles_wanted < 3)
       throw std::invalid_argument("--particles must be at least 3");
     if(iterations < 1)

@@ -30,9 +30,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <queue>
+#include <stdexcept>
+#include <unordered_map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -164,7 +167,8 @@ struct Oriented_particle_potentials
   `h = potential.minimum_distance()` the rest spacing, `w(r) = exp(-r^2 / (2 sigma^2)) S(r)`,
   `sigma = orientation_width h`, and `S` a smooth step from 1 at `taper_start h` to 0 at
   `cutoff h` (pairs farther apart do not interact). The division by `h^2` makes the weights
-  dimensionless.
+  dimensionless. Closer than `0.3 h`, `phi_LJ` goes on linearly (a finite repulsion); coincident
+  particles are pushed apart with that repulsion along the first axis of the lower-indexed one's frame.
 */
 struct Oriented_particle_parameters
 {
@@ -185,13 +189,14 @@ struct Oriented_particle_parameters
   double orientation_width = 1;
   /// The mass of a particle; its moment of inertia is `mass h^2`.
   double mass = 1;
-  /// The damping of the translation and the rotation, as a fraction of the critical damping of
-  /// the stiffest mode; 0 keeps the energy (no damping).
+  /// The damping of the translation, as a fraction of the critical damping of the stiffest mode
+  /// (0: none, the energy is kept). The rotation is damped by the same fraction of its critical
+  /// damping, but at least by half of it, so that the normals do not ring.
   double damping = 0.2;
   /// The time step; 0 picks the stable explicit step from the stiffness of the potentials.
   double time_step = 0;
   /// The longest move of a particle in one step, in units of `h` (and the largest rotation,
-  /// in radians): a guard against a close encounter.
+  /// in radians): a guard against a close encounter; a particle whose move is cut short stops.
   double maximum_move = 0.2;
   /// The stiffness of the data attraction (a spring towards the local data surface), in units
   /// of `depth / h^2`.
@@ -239,7 +244,7 @@ struct Oriented_particle_step
 struct Oriented_particle_run
 {
   std::size_t steps = 0;          ///< steps taken
-  bool converged = false;         ///< the last step moved no particle by more than the tolerance
+  bool converged = false;         ///< the last step moved no particle and left no residual above the tolerance, and the last growth pass changed nothing
   bool cancelled = false;         ///< the visitor stopped the run
   double potential_energy = 0;    ///< the potential energy before the last step
   std::size_t added = 0;          ///< particles added by all growth passes
@@ -327,6 +332,43 @@ private:
   std::vector<Vertex> cell_, next_;
 };
 
+// A uniform grid that takes points one at a time and answers "is a point within r?" at once (the
+// growth and the Poisson-disc sampling insert as they query; Spatial_hash_3 would sort again).
+class Incremental_grid_3
+{
+public:
+  explicit Incremental_grid_3(double cell) : cell_(cell) {}
+  void insert(const Eigen::Vector3d& p)
+  {
+    cells_[key(cell_of(p.x()), cell_of(p.y()), cell_of(p.z()))].push_back(p);
+  }
+  bool any_within(const Eigen::Vector3d& q, double r) const
+  {
+    const double r2 = r * r;
+    for(std::int64_t i = cell_of(q.x() - r); i <= cell_of(q.x() + r); ++i)
+      for(std::int64_t j = cell_of(q.y() - r); j <= cell_of(q.y() + r); ++j)
+        for(std::int64_t k = cell_of(q.z() - r); k <= cell_of(q.z() + r); ++k) {
+          const auto it = cells_.find(key(i, j, k));
+          if(it == cells_.end())
+            continue;
+          for(const Eigen::Vector3d& p : it->second)
+            if((p - q).squaredNorm() <= r2)
+              return true;
+        }
+    return false;
+  }
+
+private:
+  std::int64_t cell_of(double x) const { return static_cast<std::int64_t>(std::floor(x / cell_)); }
+  static std::uint64_t key(std::int64_t i, std::int64_t j, std::int64_t k)
+  {
+    const std::uint64_t m = (std::uint64_t(1) << 21) - 1;
+    return ((std::uint64_t(i) & m) << 42) | ((std::uint64_t(j) & m) << 21) | (std::uint64_t(k) & m);
+  }
+  double cell_;
+  std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3d> > cells_;
+};
+
 } // namespace internal
 /// \endcond
 
@@ -346,8 +388,11 @@ private:
     the data, a spring to the nearest data point when it is farther than `h / 2` (so particles do
     not drift past the border of an open sampled surface), and the alignment energy
     `data_normal_weight depth (1 - (n_i . m)^2) / 2` with the data normal `m`; or a scalar field
-    (`set_data()` with a `ScalarField_3` and an iso-value): the same springs with the distance
-    estimate `(f(p) - iso) / |grad f|` and `m = grad f / |grad f|`;
+    (`set_data()` with a `ScalarField_3` and an iso-value): the spring to the surface with the
+    distance estimate `s = (f(p) - iso) / |grad f|` and the alignment with `m = grad f / |grad f|`
+    (no nearest-point spring). The data forces take the data normal and `|grad f|` as constant over
+    a step: they are the exact derivatives of the data energy for a point set (whose planes change
+    only when the nearest points do) and for a distance field, an approximation otherwise;
   - springs `k |p_i - a|^2 / 2` to anchors that the user moves (`add_spring()`);
   - tools, capsules (a segment and a radius) that push the particles out
     (`k (radius - d)^2 / 2` inside at distance `d` from the segment, `add_tool()`);
@@ -371,7 +416,13 @@ private:
   triangulation of each particle's neighbourhood in its tangent plane.
 
   Particles are numbered `0 .. number_of_particles() - 1`; removing particles renumbers the later
-  ones (keeping their order), and springs follow their particles.
+  ones (keeping their order), and springs follow their particles. A member function taking a
+  particle, spring or tool index requires it to be valid (the setters and `force()`, `torque()`,
+  `is_boundary()` check it and throw `std::out_of_range`). The scalar field of `set_data()` and
+  the external force are called from several threads at once under a parallel tag. The const
+  queries (`potential_energy()`, `force()`, `is_boundary()`, `connected_components()`,
+  `triangulate()`) rebuild the neighbourhoods, each in linear time: do not call them on one
+  system from several threads at once.
 
   \tparam GeomTraits a model of `Kernel`.
   \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
@@ -508,6 +559,7 @@ public:
   /// Moves particle `i` to `p` (its velocity is kept). \throws std::invalid_argument if `p` is not finite.
   void set_position(size_type i, const Point_3& p)
   {
+    check_index(i, x_.size(), "set_position", "particle");
     const Eigen::Vector3d x = to_eigen(p);
     check_particle(x, Eigen::Vector3d::UnitZ(), "set_position");
     x_[i] = x;
@@ -515,13 +567,16 @@ public:
   /// Turns particle `i` so that its normal is `n`. \throws std::invalid_argument if `n` is null or not finite.
   void set_normal(size_type i, const Vector_3& n)
   {
+    check_index(i, x_.size(), "set_normal", "particle");
     const Eigen::Vector3d m = to_eigen(n);
     check_particle(x_[i], m, "set_normal");
     q_[i] = Eigen::Quaterniond::FromTwoVectors(normal_of(i), m.normalized()) * q_[i];
     q_[i].normalize();
   }
 
-  /// Removes the particles `i` for which `remove(i)` is true; the others keep their order. Returns how many went.
+  /// Removes the particles `i` for which `remove(i)` is true; the others keep their order. Returns
+  /// how many went. `remove` is called once per particle in index order, while the particles are
+  /// being compacted: it must decide from `i` alone (or from data of its own), not from the system.
   template <class Predicate>
   std::size_t remove_particles(const Predicate& remove)
   {
@@ -603,6 +658,7 @@ public:
   /// Moves the anchor of spring `s`. \throws std::invalid_argument if `anchor` is not finite.
   void set_spring_anchor(size_type s, const Point_3& anchor)
   {
+    check_index(s, springs_.size(), "set_spring_anchor", "spring");
     if(!internal::is_finite_point_3(anchor))
       internal::throw_invalid_argument("Oriented_particle_system_3::set_spring_anchor", "the anchor is not finite");
     springs_[s].anchor = to_eigen(anchor);
@@ -630,6 +686,7 @@ public:
   /// Moves tool `t` to the segment `[a, b]`. \throws std::invalid_argument if a point is not finite.
   void move_tool(size_type t, const Point_3& a, const Point_3& b)
   {
+    check_index(t, tools_.size(), "move_tool", "tool");
     if(!internal::is_finite_point_3(a) || !internal::is_finite_point_3(b))
       internal::throw_invalid_argument("Oriented_particle_system_3::move_tool", "an end of the tool is not finite");
     tools_[t].a = to_eigen(a);
@@ -663,6 +720,7 @@ public:
   /// for inspection, not for a loop over the particles).
   Vector_3 force(size_type i) const
   {
+    check_index(i, x_.size(), "force", "particle");
     rebuild_neighbors();
     std::vector<Eigen::Vector3d> f, g;
     std::vector<double> e;
@@ -675,6 +733,7 @@ public:
   /// (this evaluates the whole system).
   Vector_3 torque(size_type i) const
   {
+    check_index(i, x_.size(), "torque", "particle");
     rebuild_neighbors();
     std::vector<Eigen::Vector3d> f, g;
     std::vector<double> e;
@@ -697,6 +756,10 @@ public:
     std::vector<double> e;
     evaluate(f, g, e);
     out.potential_energy = sum(e);
+    for(std::size_t i = 0; i < x_.size(); ++i)
+      if(!f[i].allFinite() || !g[i].allFinite())
+        throw std::runtime_error("Oriented_particle_system_3::step: the force on particle " + std::to_string(i) +
+                                 " is not finite (an external force or a data field returned NaN or infinity); nothing moved");
     const double m = prm_.mass, I = prm_.mass * h_ * h_;
     const double max_move = prm_.maximum_move * h_;
     std::vector<double> moved(x_.size(), 0.0), kinetic(x_.size(), 0.0), residual_torque(x_.size(), 0.0);
@@ -706,7 +769,7 @@ public:
       const double len = dx.norm();
       if(len > max_move) {
         dx *= max_move / len;
-        v_[i] = dx / dt_;
+        v_[i] = Eigen::Vector3d::Zero(); // a close encounter: its energy is taken out
       }
       x_[i] += dx;
       moved[i] = dx.norm();
@@ -795,6 +858,7 @@ public:
   */
   bool is_boundary(size_type i) const
   {
+    check_index(i, x_.size(), "is_boundary", "particle");
     rebuild_neighbors();
     const Umbrella u = umbrella(i, 0.9 * h_);
     return u.has_gap;
@@ -816,10 +880,8 @@ public:
     const std::size_t n = x_.size();
     std::vector<Umbrella> cells(n);
     internal::parallel_for<ConcurrencyTag>(n, [&](std::size_t i) { cells[i] = umbrella(i, 0.9 * h_); });
-    internal::Spatial_hash_3<size_type> added_hash;
-    added_hash.clear(h_);
-    std::vector<Eigen::Vector3d> new_points;
-    std::size_t added = 0;
+    internal::Incremental_grid_3 added(h_);
+    std::size_t added_count = 0;
     for(size_type i = 0; i < n; ++i) {
       if(!cells[i].has_gap)
         continue;
@@ -833,17 +895,15 @@ public:
       const double free = 0.8 * h_;
       bool occupied = false;
       hash_.for_each_near(to_point(c), free, [&](size_type, double) { occupied = true; });
-      if(!occupied && added_hash.size() > 0)
-        added_hash.for_each_near(to_point(c), free, [&](size_type, double) { occupied = true; });
+      if(!occupied)
+        occupied = added.any_within(c, free);
       if(occupied)
         continue;
-      added_hash.insert(to_point(c), new_points.size());
-      new_points.push_back(c);
+      added.insert(c);
       add_particle(to_point(c), to_vector(m.dot(normal_of(i)) < 0 ? Eigen::Vector3d(-m) : m));
-      ++added;
+      ++added_count;
     }
-    neighbors_valid_ = false;
-    return added;
+    return added_count;
   }
 
   /*!
@@ -871,9 +931,7 @@ public:
       if(too_close || crowd > 8)
         gone[i] = 1;
     }
-    const std::size_t removed = remove_particles([&](size_type i) { return gone[i] != 0; });
-    neighbors_valid_ = false;
-    return removed;
+    return remove_particles([&](size_type i) { return gone[i] != 0; });
   }
 
   /// The connected components of the particles, two particles being connected when they are
@@ -920,7 +978,9 @@ public:
     only when the surface stays edge-manifold and consistently oriented (along the particle
     normals). Holes whose perimeter is at most `maximum_gap_size` are then triangulated
     (`Polygon_mesh_processing::triangulate_hole()`). The vertices are the particles that faces use,
-    in particle order (a vertex where two fans touch is duplicated).
+    in particle order (a vertex where two fans touch is duplicated). `tm` is cleared with
+    `CGAL::clear()`, which on a `Surface_mesh` also removes its added property maps: pass the
+    default `vertex_point_map` or one that survives that.
 
     \tparam TriangleMesh a model of `MutableFaceGraph`.
 
@@ -1110,6 +1170,13 @@ private:
     return s;
   }
 
+  static void check_index(std::size_t i, std::size_t n, const char* what, const char* kind)
+  {
+    if(i >= n)
+      throw std::out_of_range(std::string("Oriented_particle_system_3::") + what + ": " + kind + " " + std::to_string(i) +
+                              " does not exist (there are " + std::to_string(n) + ")");
+  }
+
   static void check_particle(const Eigen::Vector3d& x, const Eigen::Vector3d& n, const char* what)
   {
     const std::string where = std::string("Oriented_particle_system_3::") + what;
@@ -1155,7 +1222,6 @@ private:
       // a fixed order, whatever the grid's: the sums are the same for every tag and every run
       std::sort(list.begin(), list.end(), [](const Neighbor& a, const Neighbor& b) { return a.j < b.j; });
     });
-    neighbors_valid_ = true;
   }
 
   // the smooth step S: 1 below taper_start h, 0 above cutoff h; and its derivative
@@ -1187,8 +1253,17 @@ private:
       double ei = 0;
       for(const Neighbor& nb : neighbors_[i]) {
         const double d = nb.distance;
-        if(!(d < prm_.cutoff * h_) || !(d > 0))
+        if(!(d < prm_.cutoff * h_))
           continue;
+        if(!(d > 1e-12 * h_)) {
+          // coincident: the repulsion at r_min along the first axis of the lower-indexed particle
+          const size_type lo = (std::min)(size_type(i), nb.j);
+          const Eigen::Vector3d u = (q_[lo] * Eigen::Vector3d::UnitX()) * (nb.j > i ? 1.0 : -1.0);
+          const double dphi = prm_.potential.derivative(r_min);
+          ei += 0.5 * (prm_.potential(r_min) - dphi * r_min);
+          fi += dphi * u;
+          continue;
+        }
         const Eigen::Vector3d r = x_[nb.j] - x_[i];
         const Eigen::Vector3d u = r / d;
         const Eigen::Vector3d nj = normal_of(nb.j);
@@ -1304,7 +1379,7 @@ private:
   }
 
   // the Voronoi cell of particle i among its tangent-plane neighbours, clipped to the regular
-  // 32-gon of circumradius `reach` (the edges of the clip polygon are the gaps)
+  // 32-gon whose edges touch the circle of radius `reach` (the edges of the clip polygon are the gaps)
   Umbrella umbrella(size_type i, double reach) const
   {
     Umbrella out;
@@ -1368,7 +1443,6 @@ private:
   double iso_ = 0;
   mutable internal::Spatial_hash_3<size_type> hash_;
   mutable std::vector<std::vector<Neighbor> > neighbors_;
-  mutable bool neighbors_valid_ = false;
 };
 
 /*!
@@ -1468,6 +1542,9 @@ Oriented_particle_fit fit_oriented_particles(const PointRange& points, TriangleM
     internal::throw_invalid_argument(where, "parameter 'number_of_particles' must be at least 1");
   if(iterations < 1)
     internal::throw_invalid_argument(where, "parameter 'number_of_iterations' must be at least 1");
+  const double max_hole_given = choose_parameter(get_parameter(np, internal_np::maximum_gap_size), -1.0);
+  if(!parameters::is_default_parameter<NamedParameters, internal_np::maximum_gap_size_t>::value)
+    internal::check_non_negative(max_hole_given, where, "maximum_gap_size");
 
   std::vector<Point_3> pts;
   std::vector<Vector_3> nrm;
@@ -1521,16 +1598,15 @@ Oriented_particle_fit fit_oriented_particles(const PointRange& points, TriangleM
   double area = 0;
   for(double a : cell_area)
     area += a;
-  double h = choose_parameter(get_parameter(np, internal_np::point_spacing), 0.0);
-  if(h == 0)
-    h = std::sqrt(2 * area / (std::sqrt(3.0) * double(target)));
-  internal::check_positive(h, where, "point_spacing");
-  if(!(area > 0))
-    internal::throw_invalid_argument(where, "the points span no surface (all equal or on a line)");
   {
     const auto plane = field.tangent_plane(pts[0], pts.size());
-    if(plane.eigenvalues[1] <= 1e-12 * plane.eigenvalues[2])
-      internal::throw_invalid_argument(where, "the points span no surface (all on a line)");
+    if(!(area > 0) || plane.eigenvalues[1] <= 1e-12 * plane.eigenvalues[2])
+      internal::throw_invalid_argument(where, "the points span no surface (all equal or on a line)");
+  }
+  double h = std::sqrt(2 * area / (std::sqrt(3.0) * double(target)));
+  if constexpr(!parameters::is_default_parameter<NamedParameters, internal_np::point_spacing_t>::value) {
+    h = get_parameter(np, internal_np::point_spacing);
+    internal::check_positive(h, where, "point_spacing");
   }
 
   Oriented_particle_parameters prm;
@@ -1540,16 +1616,13 @@ Oriented_particle_fit fit_oriented_particles(const PointRange& points, TriangleM
   System system(prm);
 
   // a Poisson-disc subset of the points, in input order
-  internal::Spatial_hash_3<std::size_t> taken;
-  taken.clear(h);
+  internal::Incremental_grid_3 sampled(h);
   std::vector<std::size_t> seeds;
   for(std::size_t i = 0; i < pts.size(); ++i) {
-    bool near = false;
-    if(taken.size() > 0)
-      taken.for_each_near(pts[i], h, [&](std::size_t, double) { near = true; });
-    if(near)
+    const Eigen::Vector3d p(CGAL::to_double(pts[i].x()), CGAL::to_double(pts[i].y()), CGAL::to_double(pts[i].z()));
+    if(sampled.any_within(p, h))
       continue;
-    taken.insert(pts[i], seeds.size());
+    sampled.insert(p);
     seeds.push_back(i);
   }
   std::vector<Eigen::Vector3d> start_normals(seeds.size());
@@ -1564,6 +1637,11 @@ Oriented_particle_fit fit_oriented_particles(const PointRange& points, TriangleM
     // orient the normals consistently: a maximum spanning tree of |n_a . n_b| over the neighbours
     // within 2 h, from the particle of largest x, whose normal points to +x
     const std::size_t n = seeds.size();
+    internal::Spatial_hash_3<std::size_t> taken;
+    taken.clear(2.0 * h);
+    for(std::size_t s = 0; s < n; ++s)
+      taken.insert(pts[seeds[s]], s);
+    taken.for_each_near(pts[seeds[0]], 0.0, [](std::size_t, double) {}); // sorts the grid before the parallel queries
     std::vector<std::vector<std::size_t> > adjacent(n);
     internal::parallel_for<ConcurrencyTag>(n, [&](std::size_t s) {
       taken.for_each_near(pts[seeds[s]], 2.0 * h, [&](std::size_t t, double) {
@@ -1616,7 +1694,7 @@ Oriented_particle_fit fit_oriented_particles(const PointRange& points, TriangleM
   out.run = system.run(iterations, visitor); // (a std::ref of the caller's visitor stays one)
   out.particles = system.number_of_particles();
   out.components = system.number_of_components();
-  const double max_hole = choose_parameter(get_parameter(np, internal_np::maximum_gap_size), 12 * h);
+  const double max_hole = max_hole_given >= 0 ? max_hole_given : 12 * h;
   out.triangulation = system.triangulate(mesh, parameters::maximum_gap_size(max_hole));
   if constexpr(!parameters::is_default_parameter<NamedParameters, internal_np::particle_output_t>::value) {
     auto output = get_parameter(np, internal_np::particle_output);

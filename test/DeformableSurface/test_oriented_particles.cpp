@@ -512,12 +512,27 @@ TEST_CASE("Bad input gets a clear error and leaves the system unchanged", "[orie
   CHECK_THAT(message_of([&] { s.add_particles(bad); }), Contains("not finite"));
   CHECK(s.number_of_particles() == 0); // nothing added
   CHECK_THAT(message_of([&] { s.add_spring(0, Point(0, 0, 0), 1.0); }), Contains("does not exist"));
+  CHECK_THROWS_AS(s.force(0), std::out_of_range);
+  CHECK_THROWS_AS(s.set_position(3, Point(0, 0, 0)), std::out_of_range);
   // an empty system: a step and a run do nothing, the triangulation is empty
   CHECK(s.step().maximum_move == 0);
   CHECK(s.run(10).converged);
   Mesh tm;
   CHECK(s.triangulate(tm).topology.faces == 0);
   CHECK(s.number_of_components() == 0);
+
+  // coincident particles are pushed apart; a force that is not finite stops the step before any move
+  {
+    System t;
+    t.add_particle(Point(0, 0, 0), Vector(0, 0, 1));
+    t.add_particle(Point(0, 0, 0), Vector(0, 0, 1));
+    t.run(3000);
+    CHECK(std::sqrt(CGAL::to_double(CGAL::squared_distance(t.position(0), t.position(1)))) == Approx(1.0).epsilon(1e-3));
+    t.set_external_force([nan](std::size_t, const Point&, const Vector&) { return Vector(nan, 0, 0); });
+    const Point before = t.position(0);
+    CHECK_THROWS_AS(t.step(), std::runtime_error);
+    CHECK(t.position(0) == before);
+  }
 
   // the free function: no points, NaN, a line, zero iterations
   Mesh out;
@@ -532,7 +547,17 @@ TEST_CASE("Bad input gets a clear error and leaves the system unchanged", "[orie
   const auto sphere = ds_test::fibonacci_sphere<K>(500, 1.0);
   CHECK_THAT(message_of([&] { DS::fit_oriented_particles(sphere, out, CGAL::parameters::number_of_iterations(0)); }),
              Contains("'number_of_iterations'"));
+  CHECK_THAT(message_of([&] { DS::fit_oriented_particles(sphere, out, DS::parameters::point_spacing(0.0)); }),
+             Contains("'point_spacing'"));
+  CHECK_THAT(message_of([&] { DS::fit_oriented_particles(sphere, out, DS::parameters::maximum_gap_size(-1.0)); }),
+             Contains("'maximum_gap_size'"));
+  const std::vector<Point> same(10, Point(1, 2, 3));
+  CHECK_THAT(message_of([&] { DS::fit_oriented_particles(same, out); }), Contains("span no surface"));
   CHECK(out.number_of_faces() == 4); // the caller's mesh is untouched on error
+  // an explicit spacing sets the particles' rest distance
+  const auto fit = DS::fit_oriented_particles(sphere, out, DS::parameters::point_spacing(0.25));
+  CHECK(fit.spacing == 0.25);
+  CHECK(fit.triangulation.topology.is_closed());
 }
 
 TEST_CASE("Oriented particles on the Simple_cartesian kernel", "[oriented_particles]")
