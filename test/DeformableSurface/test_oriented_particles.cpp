@@ -3,6 +3,7 @@
 #include <DeformableSurface/implicit_field_3.h>
 
 #include "test_helpers.h"
+#include "test_shapes.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
@@ -356,6 +357,30 @@ TEST_CASE("Particles follow the iso-surface of a scalar field", "[oriented_parti
   }
   CHECK(off < 0.03);
   CHECK(worst < 5);
+  Mesh tm;
+  const auto tri = s.triangulate(tm);
+  CHECK(tri.topology.is_closed());
+  CHECK(tri.topology.components == 1);
+  CHECK(tri.topology.genus == 0);
+}
+
+TEST_CASE("Particles follow the boundary of an object in a 3D image", "[oriented_particles]")
+{
+  // a ball of radius 10 voxels; the image ramps from 1 inside to 0 outside over one voxel, so the
+  // iso-surface 0.5 is the sphere and the particles feel it only within half a voxel of it
+  const auto image = ds_test::shape_image<K>(ds_test::ball_sdf(16, 16, 16, 10), 33);
+  auto prm = parameters_with_spacing(2.0);
+  prm.growth = true;
+  prm.shrinking = true;
+  System s(prm);
+  s.add_particle(Point(16, 16, 26.2), Vector(0, 0, 1));
+  s.set_data(image, 0.5);
+  s.run(3000);
+  CHECK(s.number_of_particles() > 250);
+  double off = 0;
+  for(std::size_t i = 0; i < s.number_of_particles(); ++i)
+    off = (std::max)(off, std::abs(std::sqrt(CGAL::to_double(CGAL::squared_distance(s.position(i), Point(16, 16, 16)))) - 10));
+  CHECK(off < 0.5);
   Mesh tm;
   const auto tri = s.triangulate(tm);
   CHECK(tri.topology.is_closed());
