@@ -42,6 +42,7 @@ ds_add_test(test_mesh_segmentation)
 ds_add_test(test_rubber_sweeper)
 ds_add_test(test_assembly_deformation)
 ds_add_test(test_oriented_particles)
+ds_add_test(test_tensor_product_surface)
 
 # The installed package works for a consumer: install into a scratch prefix, then configure and
 # build a small out-of-tree project that calls find_package(DeformableSurface).
