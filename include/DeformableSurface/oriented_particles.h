@@ -709,11 +709,8 @@ public:
   /// The potential energy of the current state (pairs, data, springs and tools).
   double potential_energy() const
   {
-    rebuild_neighbors();
-    std::vector<Eigen::Vector3d> f, g;
-    std::vector<double> e;
-    evaluate(f, g, e);
-    return sum(e);
+    evaluate_current();
+    return sum(energy_);
   }
 
   /// The force `-dE/dp_i` on particle `i` in the current state (this evaluates the whole system:
@@ -721,11 +718,8 @@ public:
   Vector_3 force(size_type i) const
   {
     check_index(i, x_.size(), "force", "particle");
-    rebuild_neighbors();
-    std::vector<Eigen::Vector3d> f, g;
-    std::vector<double> e;
-    evaluate(f, g, e);
-    return to_vector(f[i]);
+    evaluate_current();
+    return to_vector(force_[i]);
   }
 
   /// The torque `n_i x (-dE/dn_i)` on particle `i` in the current state: a rotation of the
@@ -734,11 +728,8 @@ public:
   Vector_3 torque(size_type i) const
   {
     check_index(i, x_.size(), "torque", "particle");
-    rebuild_neighbors();
-    std::vector<Eigen::Vector3d> f, g;
-    std::vector<double> e;
-    evaluate(f, g, e);
-    return to_vector(-normal_of(i).cross(g[i]));
+    evaluate_current();
+    return to_vector(-normal_of(i).cross(normal_gradient_[i]));
   }
 
   /*!
@@ -751,18 +742,23 @@ public:
     out.time_step = dt_;
     if(x_.empty())
       return out;
-    rebuild_neighbors();
-    std::vector<Eigen::Vector3d> f, g;
-    std::vector<double> e;
-    evaluate(f, g, e);
-    out.potential_energy = sum(e);
+    evaluate_current();
+    const std::vector<Eigen::Vector3d>& f = force_;
+    const std::vector<Eigen::Vector3d>& g = normal_gradient_;
+    out.potential_energy = sum(energy_);
     for(std::size_t i = 0; i < x_.size(); ++i)
       if(!f[i].allFinite() || !g[i].allFinite())
         throw std::runtime_error("Oriented_particle_system_3::step: the force on particle " + std::to_string(i) +
                                  " is not finite (an external force or a data field returned NaN or infinity); nothing moved");
     const double m = prm_.mass, I = prm_.mass * h_ * h_;
     const double max_move = prm_.maximum_move * h_;
-    std::vector<double> moved(x_.size(), 0.0), kinetic(x_.size(), 0.0), residual_torque(x_.size(), 0.0);
+    // per-particle results of the parallel loop, summed after it in index order (buffers kept across steps)
+    std::vector<double>& moved = moved_;
+    std::vector<double>& kinetic = kinetic_;
+    std::vector<double>& residual_torque = residual_torque_;
+    moved.assign(x_.size(), 0.0);
+    kinetic.assign(x_.size(), 0.0);
+    residual_torque.assign(x_.size(), 0.0);
     internal::parallel_for<ConcurrencyTag>(x_.size(), [&](std::size_t i) {
       v_[i] = (v_[i] + dt_ / m * f[i]) / (1 + dt_ * gamma_ / m);
       Eigen::Vector3d dx = dt_ * v_[i];
@@ -1237,6 +1233,14 @@ private:
   }
 
   // forces f (-dE/dp), normal gradients g (dE/dn) and energies e (each pair counted half at each end)
+  // the neighbourhoods and the forces, normal gradients and energies of the current state, into
+  // the buffers kept across steps
+  void evaluate_current() const
+  {
+    rebuild_neighbors();
+    evaluate(force_, normal_gradient_, energy_);
+  }
+
   void evaluate(std::vector<Eigen::Vector3d>& f, std::vector<Eigen::Vector3d>& g, std::vector<double>& e) const
   {
     const std::size_t n = x_.size();
@@ -1443,6 +1447,9 @@ private:
   double iso_ = 0;
   mutable internal::Spatial_hash_3<size_type> hash_;
   mutable std::vector<std::vector<Neighbor> > neighbors_;
+  mutable std::vector<Eigen::Vector3d> force_, normal_gradient_; // the last evaluation
+  mutable std::vector<double> energy_;
+  std::vector<double> moved_, kinetic_, residual_torque_;
 };
 
 /*!

@@ -336,27 +336,31 @@ TEST_CASE("A patch grows until it covers a sampled disc and stops at its border;
   }
 }
 
-TEST_CASE("Particles follow the iso-surface of a scalar field", "[oriented_particles]")
+namespace {
+
+// particles grown from `seed` over the iso-surface `iso` of `field`, a sphere: at least `particles`
+// of them, within `off` of the sphere with normals within `degrees` of radial, and a closed
+// triangulation of genus 0
+template <class Field>
+void check_grown_sphere(const Field& field, double iso, const Point& centre, double radius, double h, const Point& seed,
+                        std::size_t particles, double off, double degrees)
 {
-  auto sphere = DS::make_implicit_field<K>(
-    [](const Point& p) { return std::sqrt(CGAL::to_double((p - CGAL::ORIGIN).squared_length())); },
-    [](const Point& p) { return (p - CGAL::ORIGIN) / std::sqrt(CGAL::to_double((p - CGAL::ORIGIN).squared_length())); });
-  auto prm = parameters_with_spacing(0.2);
+  auto prm = parameters_with_spacing(h);
   prm.growth = true;
   prm.shrinking = true;
   System s(prm);
-  s.add_particle(Point(0, 0, 1.1), Vector(0, 0.2, 1));
-  s.set_data(sphere, 1.0);
+  s.add_particle(seed, seed - centre + Vector(0, 0.1 * radius, 0));
+  s.set_data(field, iso);
   s.run(3000);
-  CHECK(s.number_of_particles() > 200);
-  double off = 0, worst = 0;
+  CHECK(s.number_of_particles() > particles);
+  double worst_off = 0, worst_angle = 0;
   for(std::size_t i = 0; i < s.number_of_particles(); ++i) {
-    const Vector radial = s.position(i) - CGAL::ORIGIN;
-    off = (std::max)(off, std::abs(std::sqrt(CGAL::to_double(radial.squared_length())) - 1));
-    worst = (std::max)(worst, angle_degrees(s.normal(i), radial));
+    const Vector radial = s.position(i) - centre;
+    worst_off = (std::max)(worst_off, std::abs(std::sqrt(CGAL::to_double(radial.squared_length())) - radius));
+    worst_angle = (std::max)(worst_angle, angle_degrees(s.normal(i), radial));
   }
-  CHECK(off < 0.03);
-  CHECK(worst < 5);
+  CHECK(worst_off < off);
+  CHECK(worst_angle < degrees);
   Mesh tm;
   const auto tri = s.triangulate(tm);
   CHECK(tri.topology.is_closed());
@@ -364,28 +368,22 @@ TEST_CASE("Particles follow the iso-surface of a scalar field", "[oriented_parti
   CHECK(tri.topology.genus == 0);
 }
 
+} // namespace
+
+TEST_CASE("Particles follow the iso-surface of a scalar field", "[oriented_particles]")
+{
+  const auto sphere = DS::make_implicit_field<K>(
+    [](const Point& p) { return std::sqrt(CGAL::to_double((p - CGAL::ORIGIN).squared_length())); },
+    [](const Point& p) { return (p - CGAL::ORIGIN) / std::sqrt(CGAL::to_double((p - CGAL::ORIGIN).squared_length())); });
+  check_grown_sphere(sphere, 1.0, CGAL::ORIGIN, 1.0, 0.2, Point(0, 0, 1.1), 200, 0.03, 5);
+}
+
 TEST_CASE("Particles follow the boundary of an object in a 3D image", "[oriented_particles]")
 {
   // a ball of radius 10 voxels; the image ramps from 1 inside to 0 outside over one voxel, so the
   // iso-surface 0.5 is the sphere and the particles feel it only within half a voxel of it
   const auto image = ds_test::shape_image<K>(ds_test::ball_sdf(16, 16, 16, 10), 33);
-  auto prm = parameters_with_spacing(2.0);
-  prm.growth = true;
-  prm.shrinking = true;
-  System s(prm);
-  s.add_particle(Point(16, 16, 26.2), Vector(0, 0, 1));
-  s.set_data(image, 0.5);
-  s.run(3000);
-  CHECK(s.number_of_particles() > 250);
-  double off = 0;
-  for(std::size_t i = 0; i < s.number_of_particles(); ++i)
-    off = (std::max)(off, std::abs(std::sqrt(CGAL::to_double(CGAL::squared_distance(s.position(i), Point(16, 16, 16)))) - 10));
-  CHECK(off < 0.5);
-  Mesh tm;
-  const auto tri = s.triangulate(tm);
-  CHECK(tri.topology.is_closed());
-  CHECK(tri.topology.components == 1);
-  CHECK(tri.topology.genus == 0);
+  check_grown_sphere(image, 0.5, Point(16, 16, 16), 10.0, 2.0, Point(16, 16, 26.2), 250, 0.5, 10);
 }
 
 TEST_CASE("User forces deform the particle surface, which splits and joins", "[oriented_particles]")
