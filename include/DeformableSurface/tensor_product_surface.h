@@ -3,19 +3,18 @@
 #define CGAL_DEFORMABLE_SURFACE_TENSOR_PRODUCT_SURFACE_H
 
 /// \file tensor_product_surface.h
-/// B-spline bases and tensor-product surfaces (Bezier, B-spline, NURBS): evaluation and tessellation.
+/// B-spline bases, NURBS curves and tensor-product surfaces (Bezier, B-spline, NURBS): evaluation and
+/// tessellation, and the NURBS constructions (surfaces of revolution, ruled surfaces).
 
 #include <DeformableSurface/internal/checks.h>
+#include <DeformableSurface/parametric_surface.h>
 
-#include <CGAL/boost/graph/Euler_operations.h>
-#include <CGAL/boost/graph/helpers.h>
-#include <CGAL/boost/graph/properties.h>
+#include <CGAL/number_type_config.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -220,6 +219,8 @@ private:
   `i + nu * j`.
 
   \tparam GeomTraits a model of `Kernel`.
+
+  \cgalModels `ParametricSurface_3`
 */
 template <class GeomTraits>
 class Tensor_product_surface_3
@@ -354,54 +355,25 @@ public:
     return e;
   }
 
+  /// The parameter domain along `u`.
+  std::pair<double, double> domain_u() const { return bu_.domain(); }
+  /// The parameter domain along `v`.
+  std::pair<double, double> domain_v() const { return bv_.domain(); }
+  /// Whether the surface closes along `u` (a periodic basis).
+  bool is_periodic_u() const { return bu_.is_periodic(); }
+  /// Whether the surface closes along `v` (a periodic basis).
+  bool is_periodic_v() const { return bv_.is_periodic(); }
+
   /*!
-    Tessellates the surface into `tm` (cleared first): a grid of `(resolution_u + 1) x
-    (resolution_v + 1)` parameter points over the domain (a periodic direction shares its first and
-    last row, so the mesh closes there), each grid cell split into two triangles along its shorter
-    diagonal. Returns the number of faces.
+    Tessellates the surface into `tm` (cleared first) with `tessellate_parametric_surface()`: a
+    grid of `(resolution_u + 1) x (resolution_v + 1)` parameter points over the domain, closed along
+    a periodic direction and at a collapsed row (a pole). Returns the number of faces.
     \throws std::invalid_argument if a resolution is 0.
   */
   template <class TriangleMesh>
   std::size_t tessellate(TriangleMesh& tm, std::size_t resolution_u, std::size_t resolution_v) const
   {
-    if(resolution_u == 0 || resolution_v == 0)
-      internal::throw_invalid_argument("Tensor_product_surface_3::tessellate", "the resolutions must be at least 1");
-    using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-    clear(tm);
-    auto vpm = get(CGAL::vertex_point, tm);
-    const bool pu = bu_.is_periodic(), pv = bv_.is_periodic();
-    const std::size_t cu = pu ? resolution_u : resolution_u + 1, cv = pv ? resolution_v : resolution_v + 1;
-    const auto du = bu_.domain(), dv = bv_.domain();
-    std::vector<vertex_descriptor> grid(cu * cv);
-    std::vector<Point_3> points(cu * cv);
-    for(std::size_t j = 0; j < cv; ++j)
-      for(std::size_t i = 0; i < cu; ++i) {
-        const double u = du.first + (du.second - du.first) * double(i) / double(resolution_u);
-        const double v = dv.first + (dv.second - dv.first) * double(j) / double(resolution_v);
-        points[i + cu * j] = point(u, v);
-        grid[i + cu * j] = add_vertex(tm);
-        put(vpm, grid[i + cu * j], points[i + cu * j]);
-      }
-    std::size_t faces = 0;
-    auto at = [&](std::size_t i, std::size_t j) { return (i % cu) + cu * (j % cv); };
-    for(std::size_t j = 0; j < resolution_v; ++j)
-      for(std::size_t i = 0; i < resolution_u; ++i) {
-        const std::size_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
-        std::array<std::array<std::size_t, 3>, 2> t;
-        const auto sq = GeomTraits().compute_squared_distance_3_object();
-        if(sq(points[a], points[c]) <= sq(points[b], points[d]))
-          t = {{{a, b, c}, {a, c, d}}};
-        else
-          t = {{{a, b, d}, {b, c, d}}};
-        for(const auto& f : t) {
-          if(f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
-            continue; // a degenerate periodic grid of one cell
-          const std::array<vertex_descriptor, 3> vs{grid[f[0]], grid[f[1]], grid[f[2]]};
-          if(CGAL::Euler::add_face(vs, tm) != boost::graph_traits<TriangleMesh>::null_face())
-            ++faces;
-        }
-      }
-    return faces;
+    return tessellate_parametric_surface(*this, tm, resolution_u, resolution_v);
   }
 
 private:
@@ -409,6 +381,470 @@ private:
   std::vector<Point_3> control_;
   std::vector<double> weights_;
 };
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// A curve in homogeneous coordinates (w x, w y, w z, w) over a clamped knot vector: the knot
+// insertion and degree elevation that bring two curves to a common basis (The NURBS Book, A5.1 and
+// the Bezier decomposition of section 5.6).
+struct Homogeneous_curve
+{
+  int p = 0;
+  std::vector<double> knots;
+  std::vector<Eigen::Vector4d> control;
+
+  // Boehm's insertion of the knot u, strictly inside the domain.
+  void insert_knot(double u)
+  {
+    const std::size_t n = control.size();
+    const std::size_t k = std::size_t(std::upper_bound(knots.begin(), knots.end(), u) - knots.begin()) - 1;
+    std::vector<Eigen::Vector4d> q(n + 1);
+    for(std::size_t i = 0; i <= n; ++i) {
+      if(i + std::size_t(p) <= k)
+        q[i] = control[i];
+      else if(i > k)
+        q[i] = control[i - 1];
+      else {
+        const double a = (u - knots[i]) / (knots[i + std::size_t(p)] - knots[i]);
+        q[i] = a * control[i] + (1 - a) * control[i - 1];
+      }
+    }
+    control = std::move(q);
+    knots.insert(knots.begin() + std::ptrdiff_t(k) + 1, u);
+  }
+
+  std::size_t multiplicity(double u) const { return std::size_t(std::count(knots.begin(), knots.end(), u)); }
+
+  // the distinct interior knots
+  std::vector<double> interior_knots() const
+  {
+    std::vector<double> out;
+    for(std::size_t i = std::size_t(p) + 1; i + std::size_t(p) + 1 < knots.size(); ++i)
+      if(out.empty() || out.back() != knots[i])
+        out.push_back(knots[i]);
+    return out;
+  }
+
+  // Degree p -> p + 1 (p >= 1): split into Bezier pieces, elevate each, join them again (the
+  // interior knots keep multiplicity p + 1: exact, not minimal).
+  void elevate_degree()
+  {
+    const std::vector<double> inner = interior_knots();
+    for(double u : inner)
+      while(multiplicity(u) < std::size_t(p))
+        insert_knot(u);
+    const std::size_t pieces = inner.size() + 1, q = std::size_t(p) + 1;
+    std::vector<Eigen::Vector4d> out;
+    out.push_back(control.front());
+    for(std::size_t s = 0; s < pieces; ++s) {
+      const Eigen::Vector4d* b = &control[s * std::size_t(p)];
+      for(std::size_t j = 1; j <= q; ++j) {
+        const double a = double(j) / double(q);
+        out.push_back(j == q ? b[p] : Eigen::Vector4d(a * b[j - 1] + (1 - a) * b[j]));
+      }
+    }
+    const double lo = knots.front(), hi = knots.back();
+    knots.assign(q + 1, lo);
+    for(double u : inner)
+      knots.insert(knots.end(), q, u);
+    knots.insert(knots.end(), q + 1, hi);
+    control = std::move(out);
+    p = int(q);
+  }
+};
+
+} // namespace internal
+/// \endcond
+
+template <class GeomTraits>
+class B_spline_trajectory_3;
+
+/*!
+  \ingroup PkgDeformableSurfaceParametric
+
+  A rational B-spline (NURBS) curve `c(t) = sum_i w_i p_i N_i(t) / sum_i w_i N_i(t)` over a
+  `B_spline_basis`: a B-spline curve when every weight is 1. It evaluates exactly, with its first
+  and second derivatives (the quotient rule of The NURBS Book, A4.2), and it is what the NURBS
+  constructions take: the profile of `make_surface_of_revolution()`, the two curves of
+  `make_ruled_surface()`, the profile of a `Swept_surface_3`. `trajectory()` reparameterizes it
+  over `[0, 1]` as a model of `SweepTrajectory`, so it can also be the spine of a sweep or the
+  trajectory of a rubber sweeper.
+
+  \tparam GeomTraits a model of `Kernel`.
+*/
+template <class GeomTraits>
+class B_spline_curve_3
+{
+public:
+  using Geom_traits = GeomTraits;                 ///< the kernel
+  using FT = typename GeomTraits::FT;             ///< the number type
+  using Point_3 = typename GeomTraits::Point_3;   ///< the point type
+  using Vector_3 = typename GeomTraits::Vector_3; ///< the vector type
+
+  /// A point of the curve with its derivatives.
+  struct Evaluation
+  {
+    Point_3 point;              ///< `c(t)`
+    Vector_3 derivative;        ///< `c'(t)`
+    Vector_3 second_derivative; ///< `c''(t)`
+  };
+
+  /*!
+    The curve over `basis` with `control` (`basis.number_of_functions()` points) and `weights`
+    (the same number, positive; empty means all 1).
+    \throws std::invalid_argument on a wrong number of points or weights, a point that is not
+    finite, or a weight that is not positive.
+  */
+  B_spline_curve_3(B_spline_basis basis, std::vector<Point_3> control, std::vector<double> weights = std::vector<double>())
+    : basis_(std::move(basis)), control_(std::move(control)), weights_(std::move(weights))
+  {
+    constexpr const char* where = "B_spline_curve_3";
+    const std::size_t n = basis_.number_of_functions();
+    if(control_.size() != n)
+      internal::throw_invalid_argument(where, "the basis needs " + std::to_string(n) + " control points (got " +
+                                                std::to_string(control_.size()) + ")");
+    if(weights_.empty())
+      weights_.assign(n, 1.0);
+    if(weights_.size() != n)
+      internal::throw_invalid_argument(where, "there must be one weight per control point (" + std::to_string(n) +
+                                                ", got " + std::to_string(weights_.size()) + ")");
+    for(std::size_t k = 0; k < n; ++k) {
+      if(!internal::is_finite_point_3(control_[k]))
+        internal::throw_invalid_argument(where, "control point " + std::to_string(k) + " is not finite");
+      if(!(std::isfinite(weights_[k]) && weights_[k] > 0))
+        internal::throw_invalid_argument(where, "weight " + std::to_string(k) + " must be positive and finite");
+    }
+  }
+
+  /*!
+    The exact circle of center `center` and radius `radius` in the plane orthogonal to `normal`,
+    counterclockwise around `normal`: the rational quadratic of 9 control points (the corners and
+    edge midpoints of the square around the circle), weights `1, sqrt(2)/2, 1, ...` and knots
+    `0, 0, 0, 1/4, 1/4, 1/2, 1/2, 3/4, 3/4, 1, 1, 1` (The NURBS Book, section 7.5). It starts
+    (and ends) at `center + radius e1`, where `e1` is the unit projection into the plane of the
+    coordinate axis least aligned with `normal` (the `x` axis for a normal along `z`), and passes
+    `center + radius (normal / |normal|) x e1` at `t = 1/4`. The parameterization is not the
+    angle, but the point is on the circle to the last bits: the curve is `C^1` and its derivative
+    has a constant direction change per quarter.
+    \throws std::invalid_argument if `normal` is null or not finite, or `radius` is not positive.
+  */
+  static B_spline_curve_3 circle(const Point_3& center, const Vector_3& normal, double radius)
+  {
+    constexpr const char* where = "B_spline_curve_3::circle";
+    internal::check_positive(radius, where, "radius");
+    if(!internal::is_finite_point_3(center))
+      internal::throw_invalid_argument(where, "the center is not finite");
+    Eigen::Vector3d e1, e2;
+    plane_basis(normal, where, e1, e2);
+    const Eigen::Vector3d c = to_eigen(center);
+    const double w = std::sqrt(0.5);
+    const double square[9][3] = {{1, 0, 1}, {1, 1, w}, {0, 1, 1}, {-1, 1, w}, {-1, 0, 1}, {-1, -1, w}, {0, -1, 1}, {1, -1, w}, {1, 0, 1}};
+    std::vector<Point_3> control;
+    std::vector<double> weights;
+    for(const auto& s : square) {
+      control.push_back(to_point(c + radius * (s[0] * e1 + s[1] * e2)));
+      weights.push_back(s[2]);
+    }
+    return B_spline_curve_3(B_spline_basis(2, {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1}), std::move(control),
+                            std::move(weights));
+  }
+
+  /*!
+    The straight segment from `a` (at `t = 0`) to `b` (at `t = 1`): degree 1, two control points.
+    \throws std::invalid_argument if a point is not finite.
+  */
+  static B_spline_curve_3 segment(const Point_3& a, const Point_3& b)
+  {
+    return B_spline_curve_3(B_spline_basis::uniform(1, 2, Knot_vector_type::CLAMPED), {a, b});
+  }
+
+  /// The basis.
+  const B_spline_basis& basis() const { return basis_; }
+  /// The degree.
+  int degree() const { return basis_.degree(); }
+  /// The number of control points.
+  std::size_t number_of_control_points() const { return control_.size(); }
+  /// The control point `p_i`.
+  const Point_3& control_point(std::size_t i) const { return control_[i]; }
+  /// The weight `w_i`.
+  double weight(std::size_t i) const { return weights_[i]; }
+  /// The control points.
+  const std::vector<Point_3>& control_points() const { return control_; }
+  /// The weights.
+  const std::vector<double>& weights() const { return weights_; }
+  /// The parameter domain `[t_p, t_n]` of the basis.
+  std::pair<double, double> domain() const { return basis_.domain(); }
+  /// Whether the basis is periodic (then the curve is closed and smooth across the ends).
+  bool is_periodic() const { return basis_.is_periodic(); }
+
+  /// The point `c(t)` (`t` clamped to the domain).
+  Point_3 point(double t) const { return evaluate(t, 0).point; }
+
+  /// The point and the derivatives up to order `derivatives` (at most 2; the others are null) at
+  /// `t` (clamped to the domain). At a knot of multiplicity `p` the derivative is one-sided.
+  Evaluation evaluate(double t, int derivatives = 2) const
+  {
+    derivatives = std::clamp(derivatives, 0, 2);
+    Eigen::MatrixXd N;
+    const std::size_t first = basis_.evaluate(t, derivatives, N);
+    const std::size_t n = control_.size();
+    Eigen::Vector3d A[3] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    double W[3] = {0, 0, 0};
+    for(int a = 0; a < N.cols(); ++a) {
+      const std::size_t i = (first + std::size_t(a)) % n;
+      const Eigen::Vector3d wp = weights_[i] * to_eigen(control_[i]);
+      for(int k = 0; k <= derivatives; ++k) {
+        A[k] += N(k, a) * wp;
+        W[k] += N(k, a) * weights_[i];
+      }
+    }
+    const Eigen::Vector3d c0 = A[0] / W[0];
+    const Eigen::Vector3d c1 = (A[1] - W[1] * c0) / W[0];
+    const Eigen::Vector3d c2 = (A[2] - 2 * W[1] * c1 - W[2] * c0) / W[0];
+    Evaluation e{to_point(c0), CGAL::NULL_VECTOR, CGAL::NULL_VECTOR};
+    if(derivatives >= 1)
+      e.derivative = to_vector(c1);
+    if(derivatives >= 2)
+      e.second_derivative = to_vector(c2);
+    return e;
+  }
+
+  /// The curve over `[0, 1]` (a model of `SweepTrajectory`): `P(s) = c(t0 + s (t1 - t0))` over the domain `[t0, t1]`.
+  B_spline_trajectory_3<GeomTraits> trajectory() const { return B_spline_trajectory_3<GeomTraits>(*this); }
+
+  /// \cond SKIP_IN_MANUAL
+  static Eigen::Vector3d to_eigen(const Point_3& p)
+  {
+    return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  static Eigen::Vector3d to_eigen(const Vector_3& v)
+  {
+    return Eigen::Vector3d(CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z()));
+  }
+  static Point_3 to_point(const Eigen::Vector3d& x) { return Point_3(x.x(), x.y(), x.z()); }
+  static Vector_3 to_vector(const Eigen::Vector3d& x) { return Vector_3(x.x(), x.y(), x.z()); }
+
+  // a right-handed orthonormal basis (e1, e2, n / |n|) of the plane orthogonal to n
+  static void plane_basis(const Vector_3& normal, const char* where, Eigen::Vector3d& e1, Eigen::Vector3d& e2)
+  {
+    const Eigen::Vector3d n = to_eigen(normal);
+    if(!(n.allFinite() && n.norm() > 0))
+      internal::throw_invalid_argument(where, "the normal must be a finite non-zero vector");
+    const Eigen::Vector3d u = n.normalized();
+    Eigen::Index k;
+    u.cwiseAbs().minCoeff(&k);
+    e1 = Eigen::Vector3d::Unit(k) - u[k] * u;
+    e1.normalize();
+    e2 = u.cross(e1);
+  }
+  /// \endcond
+
+private:
+  B_spline_basis basis_;
+  std::vector<Point_3> control_;
+  std::vector<double> weights_;
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceParametric
+  \cgalModels `SweepTrajectory`
+
+  A `B_spline_curve_3` over `[0, 1]`: `P(s) = c(t0 + s (t1 - t0))`, `P'(s) = (t1 - t0) c'`,
+  `P''(s) = (t1 - t0)^2 c''`, where `[t0, t1]` is the curve's domain. Made by
+  `B_spline_curve_3::trajectory()`. The derivative of a curve whose control points repeat may
+  vanish: a sweep along it throws.
+*/
+template <class GeomTraits>
+class B_spline_trajectory_3
+{
+public:
+  using FT = typename GeomTraits::FT;             ///< the number type
+  using Point_3 = typename GeomTraits::Point_3;   ///< the point type
+  using Vector_3 = typename GeomTraits::Vector_3; ///< the vector type
+
+  /// The curve `c` over `[0, 1]`.
+  explicit B_spline_trajectory_3(B_spline_curve_3<GeomTraits> c) : curve_(std::move(c)) {}
+
+  /// `P(s)`, `s` clamped to `[0, 1]`.
+  Point_3 point(double s) const { return curve_.evaluate(parameter(s), 0).point; }
+  /// `P'(s)`.
+  Vector_3 derivative(double s) const { return scale() * curve_.evaluate(parameter(s), 1).derivative; }
+  /// `P''(s)`.
+  Vector_3 second_derivative(double s) const { return (scale() * scale()) * curve_.evaluate(parameter(s), 2).second_derivative; }
+  /// The curve.
+  const B_spline_curve_3<GeomTraits>& curve() const { return curve_; }
+
+private:
+  double scale() const { return curve_.domain().second - curve_.domain().first; }
+  double parameter(double s) const
+  {
+    const auto d = curve_.domain();
+    return s >= 1 ? d.second : d.first + (d.second - d.first) * std::clamp(s, 0.0, 1.0);
+  }
+
+  B_spline_curve_3<GeomTraits> curve_;
+};
+
+/*!
+  \ingroup PkgDeformableSurfaceParametric
+
+  The surface of revolution of `profile` around the axis through `axis_point` along
+  `axis_direction`, swept counterclockwise (around `axis_direction`) by `angle`: the exact NURBS
+  surface of The NURBS Book, A8.1. Along `u` it is the rational quadratic arc of every control
+  point (1 to 4 arcs of at most 90 degrees, double interior knots, the domain `[0, 1]`; for a full
+  turn the 9-point circle of `B_spline_curve_3::circle()`); along `v` it is the profile with its own
+  basis and domain. The control point `(i, j)` is control point `j` of the profile turned by the
+  `i`-th arc angle (the arc midpoints pushed out by `1 / cos(half arc)`), with the weight of the
+  profile's point times `cos(half arc)` at the midpoints. A profile point on the axis is a pole:
+  its row of control points collapses and the tessellation closes it with a fan.
+
+  Where the profile runs along `axis_direction` away from the axis, the normal `s_u x s_v` points
+  away from the axis. A full turn is not a periodic basis (the seam row is repeated, so
+  `tessellate()` duplicates its vertices; `CGAL::Polygon_mesh_processing::stitch_borders()` welds
+  them, since both rows are bitwise equal).
+
+  \tparam GeomTraits a model of `Kernel`.
+  \throws std::invalid_argument if `axis_direction` is null or not finite, `axis_point` is not
+  finite, or `angle` is outside `(0, 2 pi]`.
+*/
+template <class GeomTraits>
+Tensor_product_surface_3<GeomTraits> make_surface_of_revolution(const B_spline_curve_3<GeomTraits>& profile,
+                                                                const typename GeomTraits::Point_3& axis_point,
+                                                                const typename GeomTraits::Vector_3& axis_direction,
+                                                                double angle = 2 * CGAL_PI)
+{
+  constexpr const char* where = "make_surface_of_revolution";
+  using Curve = B_spline_curve_3<GeomTraits>;
+  using Point_3 = typename GeomTraits::Point_3;
+  if(!(std::isfinite(angle) && angle > 0 && angle <= 2 * CGAL_PI))
+    internal::throw_invalid_argument(where, "the angle must be in (0, 2 pi] (got " + std::to_string(angle) + ")");
+  if(!internal::is_finite_point_3(axis_point))
+    internal::throw_invalid_argument(where, "the axis point is not finite");
+  const Eigen::Vector3d a = Curve::to_eigen(axis_direction);
+  if(!(a.allFinite() && a.norm() > 0))
+    internal::throw_invalid_argument(where, "the axis direction must be a finite non-zero vector");
+  const Eigen::Vector3d axis = a.normalized(), o = Curve::to_eigen(axis_point);
+  const bool full = angle >= 2 * CGAL_PI;
+  const int arcs = angle <= CGAL_PI / 2 ? 1 : angle <= CGAL_PI ? 2 : angle <= 3 * CGAL_PI / 2 ? 3 : 4;
+  const double step = angle / arcs, wm = std::cos(step / 2);
+  std::vector<double> knots(3, 0.0);
+  for(int k = 1; k < arcs; ++k)
+    knots.insert(knots.end(), 2, double(k) / double(arcs));
+  knots.insert(knots.end(), 3, 1.0);
+  const std::size_t nu = std::size_t(2 * arcs + 1), nv = profile.number_of_control_points();
+  std::vector<Point_3> control(nu * nv);
+  std::vector<double> weights(nu * nv);
+  for(std::size_t j = 0; j < nv; ++j) {
+    const Eigen::Vector3d p = Curve::to_eigen(profile.control_point(j));
+    const Eigen::Vector3d c = o + (p - o).dot(axis) * axis; // the foot on the axis
+    const Eigen::Vector3d x = p - c, y = axis.cross(x);     // |x| = |y| = the distance to the axis
+    for(std::size_t i = 0; i < nu; ++i) {
+      const double theta = step * double(i) / 2;
+      const bool mid = i % 2 == 1;
+      const double r = mid ? 1 / wm : 1;
+      Point_3 q = profile.control_point(j);
+      if(i > 0)
+        q = (full && i + 1 == nu) ? control[nu * j] : Curve::to_point(c + r * (std::cos(theta) * x + std::sin(theta) * y));
+      control[i + nu * j] = q;
+      weights[i + nu * j] = profile.weight(j) * (mid ? wm : 1);
+    }
+  }
+  return Tensor_product_surface_3<GeomTraits>(B_spline_basis(2, knots), profile.basis(), std::move(control), std::move(weights));
+}
+
+/*!
+  \ingroup PkgDeformableSurfaceParametric
+
+  The ruled surface between the curves `a` (at `v = 0`) and `b` (at `v = 1`): along `u` their
+  common basis, along `v` degree 1 over `[0, 1]`, so every curve `v -> s(u, v)` is the segment from
+  `a(u)` to `b(u)` (with the parameter `v` itself when the weights at `u` agree, as for
+  non-rational curves: `s(u, v) = (1 - v) a(u) + v b(u)`). Two straight segments give the bilinear
+  patch (a hyperbolic paraboloid when they are skew).
+
+  When the bases differ, both curves are brought to a common one without changing them: their
+  domains are mapped to the domain of `a` (an affine change of parameter: the rulings join the
+  points at the same relative parameter), the curve of lower degree is degree-elevated (Bezier
+  decomposition, The NURBS Book, section 5.6), and the knots missing in either are inserted
+  (Boehm). The result is exact, though not minimal (elevated interior knots keep full multiplicity).
+
+  \tparam GeomTraits a model of `Kernel`.
+  \throws std::invalid_argument if the bases differ and one of them is periodic, is not clamped
+  (its end knots repeated `p + 1` times), or has degree 0.
+*/
+template <class GeomTraits>
+Tensor_product_surface_3<GeomTraits> make_ruled_surface(const B_spline_curve_3<GeomTraits>& a, const B_spline_curve_3<GeomTraits>& b)
+{
+  constexpr const char* where = "make_ruled_surface";
+  using Curve = B_spline_curve_3<GeomTraits>;
+  using Point_3 = typename GeomTraits::Point_3;
+  const B_spline_basis linear = B_spline_basis::uniform(1, 2, Knot_vector_type::CLAMPED);
+  const B_spline_basis &ba = a.basis(), &bb = b.basis();
+  if(ba.degree() == bb.degree() && ba.knots() == bb.knots() && ba.is_periodic() == bb.is_periodic()) {
+    std::vector<Point_3> control(a.control_points());
+    control.insert(control.end(), b.control_points().begin(), b.control_points().end());
+    std::vector<double> weights(a.weights());
+    weights.insert(weights.end(), b.weights().begin(), b.weights().end());
+    return Tensor_product_surface_3<GeomTraits>(ba, linear, std::move(control), std::move(weights));
+  }
+  auto clamped = [](const B_spline_basis& s) {
+    const auto& t = s.knots();
+    const std::size_t p = std::size_t(s.degree());
+    return std::count(t.begin(), t.end(), t.front()) >= std::ptrdiff_t(p + 1) &&
+           std::count(t.begin(), t.end(), t.back()) >= std::ptrdiff_t(p + 1) && t[p] == t.front() &&
+           t[t.size() - p - 1] == t.back();
+  };
+  for(const B_spline_basis* s : {&ba, &bb}) {
+    const std::string name = s == &ba ? "the first curve" : "the second curve";
+    if(s->is_periodic())
+      internal::throw_invalid_argument(where, "the curves' bases differ and " + name +
+                                                "'s is periodic: only clamped bases can be brought to a common one");
+    if(!clamped(*s))
+      internal::throw_invalid_argument(where, "the curves' bases differ and " + name +
+                                                "'s is not clamped (end knots repeated p + 1 times): only clamped bases can be brought to a common one");
+    if(s->degree() == 0 && ba.degree() != bb.degree())
+      internal::throw_invalid_argument(where, "the curves' degrees differ and " + name + " has degree 0, which is not elevated");
+  }
+  const auto dom = ba.domain(), domb = bb.domain();
+  const double len = dom.second - dom.first;
+  auto homogeneous = [&](const Curve& c, bool remap) {
+    internal::Homogeneous_curve h;
+    h.p = c.degree();
+    for(double t : c.basis().knots()) {
+      double x = remap ? dom.first + (t - domb.first) / (domb.second - domb.first) * len : t;
+      for(double k : ba.knots()) // snap to a knot of `a` within the rounding of the remap
+        if(std::abs(x - k) <= 1e-12 * len)
+          x = k;
+      h.knots.push_back(x);
+    }
+    for(std::size_t i = 0; i < c.number_of_control_points(); ++i) {
+      const double w = c.weight(i);
+      const Eigen::Vector3d p = Curve::to_eigen(c.control_point(i));
+      h.control.emplace_back(w * p.x(), w * p.y(), w * p.z(), w);
+    }
+    return h;
+  };
+  internal::Homogeneous_curve ha = homogeneous(a, false), hb = homogeneous(b, true);
+  while(ha.p < hb.p)
+    ha.elevate_degree();
+  while(hb.p < ha.p)
+    hb.elevate_degree();
+  // merge the interior knots: each knot with the larger multiplicity
+  for(double u : ha.interior_knots())
+    while(hb.multiplicity(u) < ha.multiplicity(u))
+      hb.insert_knot(u);
+  for(double u : hb.interior_knots())
+    while(ha.multiplicity(u) < hb.multiplicity(u))
+      ha.insert_knot(u);
+  std::vector<Point_3> control;
+  std::vector<double> weights;
+  for(const auto* h : {&ha, &hb})
+    for(const Eigen::Vector4d& x : h->control) {
+      control.push_back(Curve::to_point(x.head<3>() / x[3]));
+      weights.push_back(x[3]);
+    }
+  return Tensor_product_surface_3<GeomTraits>(B_spline_basis(ha.p, ha.knots), linear, std::move(control), std::move(weights));
+}
 
 } // namespace Deformable_surface
 } // namespace CGAL

@@ -3,13 +3,16 @@
 #include <DeformableSurface/mesh_topology.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace DS = CGAL::Deformable_surface;
@@ -175,4 +178,271 @@ TEST_CASE("Tensor-product surfaces: bad input", "[tensor_product_surface]")
   using CK = CGAL::Simple_cartesian<double>;
   const auto s = DS::Tensor_product_surface_3<CK>::bezier(1, 1, {CK::Point_3(0, 0, 0), CK::Point_3(1, 0, 0), CK::Point_3(0, 1, 0), CK::Point_3(1, 1, 1)});
   CHECK(s.point(0.5, 0.5).z() == Approx(0.25));
+}
+
+// ---------------------------------------------------------------------------------------------
+// NURBS curves and the NURBS constructions
+
+using Curve = DS::B_spline_curve_3<K>;
+
+namespace {
+double distance_to_axis_z(const Point& p) { return std::hypot(CGAL::to_double(p.x()), CGAL::to_double(p.y())); }
+
+// the distance from p to the torus of radii R (around z) and r
+double torus_distance(const Point& p, double R, double r)
+{
+  return std::abs(std::hypot(distance_to_axis_z(p) - R, CGAL::to_double(p.z())) - r);
+}
+} // namespace
+
+TEST_CASE("NURBS curves: the exact circle, derivatives, the trajectory adapter", "[tensor_product_surface]")
+{
+  // a circle in a tilted plane: on the circle to the last bits, in the plane, tangent orthogonal to the radius
+  const Point c(1, -2, 0.5);
+  const Vector n(1, 2, 3);
+  const double r = 2.5;
+  const Curve circle = Curve::circle(c, n, r);
+  CHECK(circle.number_of_control_points() == 9);
+  CHECK(circle.degree() == 2);
+  CHECK(circle.weight(1) == Approx(std::sqrt(0.5)).epsilon(1e-15));
+  CHECK(circle.basis().knots() == std::vector<double>{0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1});
+  double worst_radius = 0, worst_plane = 0, worst_tangent = 0;
+  for(int s = 0; s <= 400; ++s) {
+    const auto e = circle.evaluate(s / 400.0);
+    const Vector q = e.point - c;
+    worst_radius = (std::max)(worst_radius, std::abs(length(q) - r));
+    worst_plane = (std::max)(worst_plane, std::abs(CGAL::to_double(q * n)) / length(n));
+    worst_tangent = (std::max)(worst_tangent, std::abs(CGAL::to_double(q * e.derivative)) / (r * length(e.derivative)));
+  }
+  CHECK(worst_radius < 1e-12);
+  CHECK(worst_plane < 1e-12);
+  CHECK(worst_tangent < 1e-12);
+  // it starts at c + r e1 (e1 from the axis least aligned with n: x here) and turns counterclockwise around n
+  const Vector e1 = Vector(1, 0, 0) - (1.0 / 14) * n; // x minus its component along n (|n|^2 = 14)
+  CHECK(length(circle.point(0) - (c + (r / length(e1)) * e1)) < 1e-12);
+  CHECK(CGAL::to_double(CGAL::cross_product(circle.point(0) - c, circle.point(0.1) - c) * n) > 0);
+  // a quarter of the parameter is a quarter turn
+  CHECK(std::abs(CGAL::to_double((circle.point(0) - c) * (circle.point(0.25) - c))) < 1e-12);
+  // C^1 across the double knots (the standard circle's derivative is continuous there)
+  CHECK(length(circle.evaluate(0.25 - 1e-12).derivative - circle.evaluate(0.25 + 1e-12).derivative) < 1e-6);
+
+  // the rational derivatives against central differences, on a cubic NURBS with unequal weights
+  const Curve bumpy(Basis(3, {0, 0, 0, 0, 0.3, 0.7, 1, 1, 1, 1}),
+                    {Point(0, 0, 0), Point(1, 2, 0), Point(2, -1, 1), Point(3, 3, 2), Point(4, 0, -1), Point(5, 1, 0)},
+                    {1, 0.5, 2, 1.5, 0.7, 1});
+  const double h = 1e-5;
+  for(double t : {0.1, 0.2, 0.45, 0.6, 0.85, 0.95}) {
+    const auto e = bumpy.evaluate(t);
+    const Vector fd = (bumpy.point(t + h) - bumpy.point(t - h)) / (2 * h);
+    const Vector fdd = (bumpy.evaluate(t + h).derivative - bumpy.evaluate(t - h).derivative) / (2 * h);
+    CHECK(length(e.derivative - fd) < 1e-7 * (1 + length(fd)));
+    CHECK(length(e.second_derivative - fdd) < 1e-5 * (1 + length(fdd)));
+  }
+  // the circle's derivatives inside the quarters, against central differences
+  for(double t : {0.1, 0.4, 0.6, 0.9}) {
+    const auto e = circle.evaluate(t);
+    CHECK(length(e.derivative - (circle.point(t + h) - circle.point(t - h)) / (2 * h)) < 1e-6);
+    CHECK(length(e.second_derivative - (circle.evaluate(t + h).derivative - circle.evaluate(t - h).derivative) / (2 * h)) < 1e-4);
+  }
+
+  // the trajectory maps [0, 1] to the domain: an open cubic basis has the domain [3, 6]
+  const Curve open(Basis::uniform(3, 6, DS::Knot_vector_type::OPEN),
+                   {Point(0, 0, 0), Point(1, 1, 0), Point(2, 0, 1), Point(3, 1, 1), Point(4, 0, 0), Point(5, 1, 2)});
+  CHECK(open.domain() == std::make_pair(3.0, 6.0));
+  const auto traj = open.trajectory();
+  CHECK(length(traj.point(0) - open.point(3)) == 0);
+  CHECK(length(traj.point(1) - open.point(6)) == 0);
+  CHECK(length(traj.point(0.5) - open.point(4.5)) == 0);
+  CHECK(length(traj.derivative(0.3) - 3 * open.evaluate(3.9).derivative) < 1e-12);
+  CHECK(length(traj.second_derivative(0.3) - 9 * open.evaluate(3.9).second_derivative) < 1e-12);
+  const Vector fd = (traj.point(0.3 + h) - traj.point(0.3 - h)) / (2 * h);
+  CHECK(length(traj.derivative(0.3) - fd) < 1e-7 * length(fd));
+  // a segment
+  const Curve seg = Curve::segment(Point(1, 2, 3), Point(3, 2, 1));
+  CHECK(length(seg.point(0.25) - Point(1.5, 2, 2.5)) < 1e-15);
+  CHECK(length(seg.evaluate(0.7).derivative - Vector(2, 0, -2)) < 1e-15);
+}
+
+TEST_CASE("Surfaces of revolution: the exact cylinder, cone and torus", "[tensor_product_surface]")
+{
+  const Point o(0, 0, 0);
+  const Vector z(0, 0, 1);
+  // a segment parallel to the axis: the cylinder of radius 1, height 2 (z = 2 v: the profile's parameter)
+  const Surface cyl = DS::make_surface_of_revolution(Curve::segment(Point(1, 0, 0), Point(1, 0, 2)), o, z);
+  CHECK(cyl.basis_u().knots() == std::vector<double>{0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1});
+  double worst = 0, worst_normal = 0;
+  for(int a = 0; a <= 64; ++a)
+    for(int b = 0; b <= 4; ++b) {
+      const auto e = cyl.evaluate(a / 64.0, b / 4.0);
+      worst = (std::max)({worst, std::abs(distance_to_axis_z(e.point) - 1), std::abs(CGAL::to_double(e.point.z()) - b / 2.0)});
+      // outward: the normal is the radial direction
+      worst_normal = (std::max)(worst_normal, length(e.normal - Vector(e.point.x(), e.point.y(), 0)));
+    }
+  CHECK(worst < 1e-12);
+  CHECK(worst_normal < 1e-12);
+  // u is the turn: counterclockwise around the axis, a quarter at u = 1/4
+  CHECK(length(cyl.point(0.25, 0) - Point(0, 1, 0)) < 1e-15);
+
+  // a segment from the axis: the cone r = 1 - z / 2, with its apex a pole (one vertex)
+  const Surface cone = DS::make_surface_of_revolution(Curve::segment(Point(0, 0, 2), Point(1, 0, 0)), o, z);
+  worst = 0;
+  for(int a = 0; a <= 64; ++a)
+    for(int b = 0; b <= 8; ++b) {
+      const Point p = cone.point(a / 64.0, b / 8.0);
+      worst = (std::max)(worst, std::abs(distance_to_axis_z(p) - (1 - CGAL::to_double(p.z()) / 2)));
+    }
+  CHECK(worst < 1e-12);
+  CGAL::Surface_mesh<Point> tm;
+  CHECK(cone.tessellate(tm, 32, 8) == 2 * 32 * 8 - 32);
+  std::size_t apex = 0;
+  for(auto v : tm.vertices())
+    apex += distance_to_axis_z(tm.point(v)) < 1e-12 ? 1 : 0;
+  CHECK(apex == 1);
+
+  // a circle in a plane through the axis: the torus of radii 3 and 1, every tessellated vertex on it
+  const Curve section = Curve::circle(Point(3, 0, 0), Vector(0, 1, 0), 1);
+  const Surface torus = DS::make_surface_of_revolution(section, o, z);
+  CHECK(torus.tessellate(tm, 48, 24) == 2 * 48 * 24);
+  worst = 0;
+  for(auto v : tm.vertices())
+    worst = (std::max)(worst, torus_distance(tm.point(v), 3, 1));
+  CHECK(worst < 1e-12);
+  worst = 0;
+  for(int a = 0; a <= 97; ++a)
+    for(int b = 0; b <= 53; ++b)
+      worst = (std::max)(worst, torus_distance(torus.point(a / 97.0, b / 53.0), 3, 1));
+  CHECK(worst < 1e-12);
+  // the seam rows are bitwise equal: stitching them closes the mesh into a torus
+  CHECK(tm.number_of_vertices() == 49 * 25);
+  CGAL::Polygon_mesh_processing::stitch_borders(tm);
+  tm.collect_garbage();
+  const auto topo = DS::mesh_topology(tm);
+  CHECK(topo.is_closed());
+  CHECK(topo.genus == 1);
+  CHECK(tm.number_of_vertices() == 48 * 24);
+  // the first derivatives against central differences (inside the arcs)
+  for(double u : {0.1, 0.4, 0.6, 0.9})
+    for(double v : {0.15, 0.35, 0.65}) {
+      const double h = 1e-6;
+      const auto e = torus.evaluate(u, v);
+      CHECK(length(e.du - (torus.point(u + h, v) - torus.point(u - h, v)) / (2 * h)) < 1e-6 * length(e.du));
+      CHECK(length(e.dv - (torus.point(u, v + h) - torus.point(u, v - h)) / (2 * h)) < 1e-6 * length(e.dv));
+      CHECK(length(e.duv - (torus.evaluate(u + h, v).dv - torus.evaluate(u - h, v).dv) / (2 * h)) < 1e-4 * (1 + length(e.duv)));
+    }
+
+  // partial turns: 1, 2 and 3 arcs; the last row is at the angle, every point on the cylinder
+  for(double angle : {CGAL_PI / 3, CGAL_PI, 1.5 * CGAL_PI, 1.75 * CGAL_PI}) {
+    const Surface part = DS::make_surface_of_revolution(Curve::segment(Point(2, 0, 0), Point(2, 0, 1)), Point(0, 0, 5), z, angle);
+    const int arcs = angle <= CGAL_PI / 2 ? 1 : angle <= CGAL_PI ? 2 : angle <= 1.5 * CGAL_PI ? 3 : 4;
+    CHECK(part.basis_u().number_of_functions() == std::size_t(2 * arcs + 1));
+    CHECK(length(part.point(1, 0) - Point(2 * std::cos(angle), 2 * std::sin(angle), 0)) < 1e-12);
+    double w = 0;
+    for(int a = 0; a <= 50; ++a)
+      w = (std::max)(w, std::abs(distance_to_axis_z(part.point(a / 50.0, 0.5)) - 2));
+    CHECK(w < 1e-12);
+  }
+  // an axis through another point, along another direction: distances to that axis are kept
+  const Point q(1, 1, 1);
+  const Vector d(1, -1, 2);
+  const Curve prof = Curve::segment(Point(3, 0, 0), Point(2, 4, -1));
+  const Surface tilted = DS::make_surface_of_revolution(prof, q, d);
+  for(double v : {0.0, 0.3, 1.0}) {
+    const Point p0 = prof.point(v);
+    auto axis_distance = [&](const Point& p) { return length(CGAL::cross_product(p - q, d)) / length(d); };
+    for(double u : {0.0, 0.2, 0.5, 0.77}) {
+      const Point p = tilted.point(u, v);
+      CHECK(axis_distance(p) == Approx(axis_distance(p0)).epsilon(1e-12));
+      CHECK(CGAL::to_double((p - q) * d) == Approx(CGAL::to_double((p0 - q) * d)).epsilon(1e-12));
+    }
+  }
+}
+
+TEST_CASE("Ruled surfaces: the bilinear patch, common bases", "[tensor_product_surface]")
+{
+  // two skew lines: the hyperbolic paraboloid z = x y
+  const Surface hp = DS::make_ruled_surface(Curve::segment(Point(0, 0, 0), Point(1, 0, 0)), Curve::segment(Point(0, 1, 0), Point(1, 1, 1)));
+  for(double u : {0.0, 0.25, 0.8, 1.0})
+    for(double v : {0.0, 0.4, 1.0}) {
+      const auto e = hp.evaluate(u, v);
+      CHECK(length(e.point - Point(u, v, u * v)) < 1e-15);
+      CHECK(length(e.du - Vector(1, 0, v)) < 1e-14);
+      CHECK(length(e.dv - Vector(0, 1, u)) < 1e-14);
+      CHECK(length(e.duv - Vector(0, 0, 1)) < 1e-14);
+    }
+  // the same basis: the control net is the two curves' (no refinement)
+  const Curve c1 = Curve::circle(Point(0, 0, 0), Vector(0, 0, 1), 1), c2 = Curve::circle(Point(0, 0, 3), Vector(0, 0, 1), 2);
+  const Surface frustum = DS::make_ruled_surface(c1, c2);
+  CHECK(frustum.basis_u().knots() == c1.basis().knots());
+  for(double u : {0.1, 0.3, 0.6})
+    for(double v : {0.0, 0.5, 1.0}) {
+      const Point p = frustum.point(u, v);
+      CHECK(distance_to_axis_z(p) == Approx(1 + v).epsilon(1e-12)); // equal weights: the parameter v itself
+      CHECK(CGAL::to_double(p.z()) == Approx(3 * v).margin(1e-12));
+    }
+
+  // different bases (degree 1 vs a rational quadratic circle vs a cubic over [0, 2]): brought to a
+  // common one without changing either curve; the rulings are the segments a(u) b(u)
+  const Curve line = Curve::segment(Point(-1, -1, -1), Point(1, 1, -1));
+  const Curve cubic(Basis(3, {0, 0, 0, 0, 0.5, 1.5, 2, 2, 2, 2}),
+                    {Point(0, 0, 1), Point(1, 2, 1), Point(2, 0, 2), Point(3, 3, 1), Point(4, 0, 1), Point(5, 1, 1)});
+  struct Pair
+  {
+    const Curve *a, *b;
+  };
+  for(const Pair& pr : {Pair{&line, &c1}, Pair{&c1, &cubic}, Pair{&cubic, &line}, Pair{&line, &cubic}}) {
+    const Curve &a = *pr.a, &b = *pr.b;
+    const Surface s = DS::make_ruled_surface(a, b);
+    CHECK(s.basis_u().degree() == (std::max)(a.degree(), b.degree()));
+    CHECK(s.domain_u() == a.domain());
+    const auto da = a.domain(), db = b.domain();
+    double w = 0, off = 0;
+    for(int k = 0; k <= 40; ++k) {
+      const double x = k / 40.0, ua = da.first + x * (da.second - da.first), ub = db.first + x * (db.second - db.first);
+      const Point pa = a.point(ua), pb = b.point(ub);
+      w = (std::max)({w, length(s.point(ua, 0) - pa), length(s.point(ua, 1) - pb)});
+      const Point m = s.point(ua, 0.37);
+      off = (std::max)(off, length(CGAL::cross_product(m - pa, pb - pa)) / length(pb - pa)); // on the segment's line
+      CHECK(CGAL::to_double((m - pa) * (pb - m)) >= -1e-12);                                 // between its ends
+    }
+    CHECK(w < 1e-12);
+    CHECK(off < 1e-12);
+  }
+}
+
+TEST_CASE("NURBS curves and constructions: bad input", "[tensor_product_surface]")
+{
+  const Basis quad = Basis::uniform(2, 4, DS::Knot_vector_type::CLAMPED);
+  CHECK_THROWS_WITH(Curve(quad, {Point(0, 0, 0), Point(1, 0, 0), Point(2, 0, 0)}),
+                    "B_spline_curve_3: the basis needs 4 control points (got 3)");
+  CHECK_THROWS_WITH(Curve(quad, {Point(0, 0, 0), Point(1, 0, 0), Point(2, 0, 0), Point(3, 0, 0)}, {1, 1, 1}),
+                    "B_spline_curve_3: there must be one weight per control point (4, got 3)");
+  CHECK_THROWS_WITH(Curve(quad, {Point(0, 0, 0), Point(1, 0, 0), Point(2, 0, 0), Point(3, 0, 0)}, {1, -1, 1, 1}),
+                    "B_spline_curve_3: weight 1 must be positive and finite");
+  const double nan = std::nan("");
+  CHECK_THROWS_WITH(Curve(quad, {Point(0, 0, 0), Point(1, nan, 0), Point(2, 0, 0), Point(3, 0, 0)}),
+                    "B_spline_curve_3: control point 1 is not finite");
+  CHECK_THROWS_WITH(Curve::circle(Point(0, 0, 0), Vector(0, 0, 0), 1), "B_spline_curve_3::circle: the normal must be a finite non-zero vector");
+  CHECK_THROWS_WITH(Curve::circle(Point(0, 0, 0), Vector(0, 0, 1), 0),
+                    "B_spline_curve_3::circle: parameter 'radius' must be a positive finite number (got 0)");
+  const Curve seg = Curve::segment(Point(1, 0, 0), Point(1, 0, 1));
+  CHECK_THROWS_WITH(DS::make_surface_of_revolution(seg, Point(0, 0, 0), Vector(0, 0, 0)),
+                    "make_surface_of_revolution: the axis direction must be a finite non-zero vector");
+  CHECK_THROWS_WITH(DS::make_surface_of_revolution(seg, Point(0, 0, 0), Vector(0, 0, 1), 0.0),
+                    "make_surface_of_revolution: the angle must be in (0, 2 pi] (got 0.000000)");
+  CHECK_THROWS_AS(DS::make_surface_of_revolution(seg, Point(0, 0, 0), Vector(0, 0, 1), 7.0), std::invalid_argument);
+  CHECK_THROWS_AS(DS::make_surface_of_revolution(seg, Point(0, 0, 0), Vector(0, 0, 1), nan), std::invalid_argument);
+  CHECK_THROWS_AS(DS::make_surface_of_revolution(seg, Point(nan, 0, 0), Vector(0, 0, 1)), std::invalid_argument);
+  // bases that cannot be brought to a common one
+  const Curve periodic(Basis::uniform(3, 5, DS::Knot_vector_type::PERIODIC),
+                       {Point(1, 0, 0), Point(0, 1, 0), Point(-1, 0, 0), Point(0, -1, 0), Point(1, 1, 1)});
+  CHECK_THROWS_WITH(DS::make_ruled_surface(seg, periodic),
+                    "make_ruled_surface: the curves' bases differ and the second curve's is periodic: only clamped bases can be brought to a common one");
+  const Curve open(Basis::uniform(1, 3, DS::Knot_vector_type::OPEN), {Point(0, 0, 0), Point(1, 0, 0), Point(2, 1, 0)});
+  CHECK_THROWS_WITH(DS::make_ruled_surface(open, seg),
+                    "make_ruled_surface: the curves' bases differ and the first curve's is not clamped (end knots repeated p + 1 times): only clamped bases can be brought to a common one");
+  const Curve steps(Basis::uniform(0, 2, DS::Knot_vector_type::CLAMPED), {Point(0, 0, 0), Point(1, 0, 0)});
+  CHECK_THROWS_WITH(DS::make_ruled_surface(steps, seg),
+                    "make_ruled_surface: the curves' degrees differ and the first curve has degree 0, which is not elevated");
+  // a periodic curve with itself is fine (the same basis)
+  CHECK(DS::make_ruled_surface(periodic, periodic).is_periodic_u());
 }

@@ -20,6 +20,7 @@ struct Helix
 
 \cgalHasModel `CGAL::Deformable_surface::Cubic_spline_trajectory_3`
 \cgalHasModel `CGAL::Deformable_surface::Parametric_trajectory_3`
+\cgalHasModel `CGAL::Deformable_surface::B_spline_trajectory_3`
 */
 class SweepTrajectory
 {
