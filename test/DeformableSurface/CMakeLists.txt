@@ -43,6 +43,9 @@ ds_add_test(test_rubber_sweeper)
 ds_add_test(test_assembly_deformation)
 ds_add_test(test_oriented_particles)
 ds_add_test(test_tensor_product_surface)
+ds_add_test(test_deformable_superquadric)
+ds_add_test(test_swept_surface)
+ds_add_test(test_dynamic_nurbs)
 
 # The installed package works for a consumer: install into a scratch prefix, then configure and
 # build a small out-of-tree project that calls find_package(DeformableSurface).
