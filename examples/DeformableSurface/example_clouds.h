@@ -9,6 +9,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/number_type_config.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <fstream>
@@ -102,6 +104,71 @@ std::vector<Point> read_point_cloud(const std::string& input)
   }
   if(points.empty())
     throw std::runtime_error("cannot read points from '" + input + "'");
+  return points;
+}
+
+// n points on the faces of `mesh` (polygons split into fans), each triangle chosen with a
+// probability proportional to its area (a seeded generator: the same points on every run)
+template <class Point>
+std::vector<Point> sample_mesh_faces(const CGAL::Surface_mesh<Point>& mesh, std::size_t n)
+{
+  std::vector<std::array<Point, 3> > triangles;
+  std::vector<double> cumulated;
+  double total = 0;
+  for(auto f : faces(mesh)) {
+    std::vector<Point> p;
+    for(auto v : vertices_around_face(halfedge(f, mesh), mesh))
+      p.push_back(mesh.point(v));
+    for(std::size_t k = 1; k + 1 < p.size(); ++k) {
+      triangles.push_back({{p[0], p[k], p[k + 1]}});
+      total += std::sqrt(CGAL::to_double(CGAL::squared_area(p[0], p[k], p[k + 1])));
+      cumulated.push_back(total);
+    }
+  }
+  if(!(total > 0))
+    throw std::invalid_argument("the mesh has no face of positive area to sample");
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Point> out;
+  out.reserve(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    const std::size_t t = std::size_t(std::lower_bound(cumulated.begin(), cumulated.end(), u(rng) * total) - cumulated.begin());
+    const auto& tri = triangles[(std::min)(t, triangles.size() - 1)];
+    double s = u(rng), r = u(rng);
+    if(s + r > 1) {
+      s = 1 - s;
+      r = 1 - r;
+    }
+    out.push_back(tri[0] + s * (tri[1] - tri[0]) + r * (tri[2] - tri[0]));
+  }
+  return out;
+}
+
+// n points sampled on the faces of a mesh file (.off, .ply, .obj, .stl with faces), or the points of
+// a point file (every k-th when there are more than n)
+template <class Point>
+std::vector<Point> read_or_sample_points(const std::string& input, std::size_t n)
+{
+  if(!std::ifstream(input))
+    throw std::runtime_error("cannot open '" + input + "'");
+  const std::string ext = extension(input);
+  if(ext == "off" || ext == "ply" || ext == "obj" || ext == "stl") {
+    CGAL::Surface_mesh<Point> m;
+    if(CGAL::IO::read_polygon_mesh(input, m) && num_faces(m) > 0)
+      return sample_mesh_faces(m, n);
+    if(ext == "off")
+      throw std::runtime_error("cannot read a mesh from '" + input + "'");
+  }
+  std::vector<Point> points;
+  CGAL::IO::read_points(input, std::back_inserter(points));
+  if(points.empty())
+    throw std::runtime_error("cannot read points from '" + input + "'");
+  if(points.size() > n) {
+    std::vector<Point> kept;
+    for(std::size_t i = 0; i < n; ++i)
+      kept.push_back(points[i * points.size() / n]);
+    points.swap(kept);
+  }
   return points;
 }
 

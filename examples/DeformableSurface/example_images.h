@@ -5,6 +5,9 @@
 
 #include "example_support.h"
 
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+
 #include <zlib.h>
 
 #include <algorithm>
@@ -284,6 +287,33 @@ public:
   void add_polyline(const std::vector<P3>& points, const std::array<unsigned char, 3>& colour)
   {
     polylines_.push_back({points, colour});
+  }
+  /// Every face of a polygon mesh (split into fans).
+  template <class PolygonMesh>
+  void add_mesh(const PolygonMesh& mesh, const std::array<unsigned char, 3>& colour)
+  {
+    for(auto f : faces(mesh)) {
+      std::vector<P3> c;
+      for(auto v : vertices_around_face(halfedge(f, mesh), mesh)) {
+        const auto& p = get(CGAL::vertex_point, mesh, v);
+        c.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+      }
+      for(std::size_t k = 1; k + 1 < c.size(); ++k)
+        add_triangle(c[0], c[k], c[k + 1], colour);
+    }
+  }
+  /// A point drawn as a small octahedron of half size `size`.
+  void add_marker(const P3& c, double size, const std::array<unsigned char, 3>& colour)
+  {
+    for(int sx : {-1, 1})
+      for(int sy : {-1, 1})
+        for(int sz : {-1, 1}) {
+          P3 a = c, b = c, d = c;
+          a[0] += sx * size;
+          b[1] += sy * size;
+          d[2] += sz * size;
+          add_triangle(a, b, d, colour);
+        }
   }
 
   void write(const std::string& path) const

@@ -25,7 +25,6 @@
 #include <DeformableSurface/visitor.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -50,34 +49,6 @@ Point parse_point(const std::string& text)
 {
   const std::vector<double> v = ds_example::parse_numbers(text, 3, "seed", "x,y,z");
   return Point(v[0], v[1], v[2]);
-}
-
-// `n` points on the faces of `mesh`, each face chosen with a probability proportional to its area
-// (a seeded generator: the same points on every run)
-std::vector<Point> sample_faces(const Mesh& mesh, std::size_t n)
-{
-  std::vector<Mesh::Face_index> fs(mesh.faces().begin(), mesh.faces().end());
-  std::vector<double> area(fs.size());
-  for(std::size_t i = 0; i < fs.size(); ++i)
-    area[i] = CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(fs[i], mesh)) + (i > 0 ? area[i - 1] : 0.0);
-  if(fs.empty() || !(area.back() > 0))
-    throw std::invalid_argument("the mesh has no face of positive area to sample");
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Point> out;
-  out.reserve(n);
-  for(std::size_t k = 0; k < n; ++k) {
-    const std::size_t i = std::size_t(std::lower_bound(area.begin(), area.end(), u(rng) * area.back()) - area.begin());
-    const auto h = mesh.halfedge(fs[(std::min)(i, fs.size() - 1)]);
-    const Point a = mesh.point(mesh.source(h)), b = mesh.point(mesh.target(h)), c = mesh.point(mesh.target(mesh.next(h)));
-    double s = u(rng), t = u(rng);
-    if(s + t > 1) {
-      s = 1 - s;
-      t = 1 - t;
-    }
-    out.push_back(a + s * (b - a) + t * (c - a));
-  }
-  return out;
 }
 
 std::string level_path(const std::string& output, unsigned level)
@@ -188,7 +159,7 @@ int main(int argc, char** argv)
         Mesh source;
         if(!CGAL::IO::read_polygon_mesh(input, source) || source.is_empty())
           throw std::runtime_error("cannot read a mesh from '" + input + "'");
-        pts = sample_faces(source, samples);
+        pts = ds_example::sample_mesh_faces(source, samples);
         std::cerr << "sampled " << pts.size() << " points on " << input << '\n';
       } else {
         pts = ds_example::read_point_cloud<Point>(input);

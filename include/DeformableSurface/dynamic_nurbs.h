@@ -13,6 +13,7 @@
 #include <DeformableSurface/visitor.h>
 
 #include <Eigen/Dense>
+#include <Eigen/QR>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -97,7 +98,8 @@ struct Dynamic_nurbs_parameters
   /// Gauss-Legendre points per knot span and direction; 0 means `degree + 1` (exact for the
   /// polynomial mass and stiffness matrices).
   int quadrature_points = 0;
-  /// `run()` stops when the largest control point speed falls below this (`>= 0`).
+  /// `run()` stops when the largest speed of a generalized coordinate (a control point's coordinate
+  /// or a weight) falls below this (`>= 0`).
   double convergence_tolerance = 1e-8;
   /// `run()` takes at most this many steps.
   std::size_t maximum_number_of_iterations = 10000;
@@ -122,7 +124,7 @@ enum class Patch_side
 enum class Patch_continuity
 {
   C0, ///< the sides coincide
-  C1  ///< the sides coincide and the derivatives across them agree (each with respect to its patch's parameter)
+  C1  ///< the sides coincide and the derivatives across them continue each other: the derivative leaving one patch is the one entering the other (each with respect to its own patch's parameter)
 };
 
 /*!
@@ -137,7 +139,7 @@ enum class Patch_continuity
     `R_ij I` (`R_ij = w_ij N_i M_j / W` the rational basis) and for `w_ij` the vector
     `(p_ij - s) N_i M_j / W`. The identity holds for the weights too because `s` is homogeneous of
     degree 0 in them (Euler's relation), and it carries over to the derivatives: `s_u = J_u p`, ...
-  - **Motion.** `M p_tt + D p_t + K p = f_p` with `M = int mu J^T J`, `D = int gamma J^T J`,
+  - **Motion.** `M p_tt + D p_t + K p = f_p` with `M = int mu J^T J`, `D = (gamma / mu) M` (`int gamma J^T J` with the weights' extra inertia scaled alike),
     `K = int (alpha_u J_u^T J_u + alpha_v J_v^T J_v + beta_uu J_uu^T J_uu + beta_uv J_uv^T J_uv +
     beta_vv J_vv^T J_vv)` integrated by Gauss-Legendre quadrature over every knot span, and the
     generalized forces `f_p = int J^T f(u, v) du dv` (a force field), `J(u_k, v_k)^T f_k` (point
@@ -147,8 +149,11 @@ enum class Patch_continuity
   - **Constraints.** Linear constraints `C p = c` (fixed control points, fixed surface points, C0 or
     C1 joins of patches) by Lagrange multipliers: each step solves
     `[S C^T; C 0] [p_t'; lambda] = [M p_t + dt (f_p - K p); (c - C p) / dt]` with
-    `S = M + dt D + dt^2 K` (backward Euler), so the constraints hold exactly after every step
-    (those that the start violates are enforced by the first step).
+    `S = M + dt D + dt^2 K` (backward Euler), so with fixed weights the constraints hold exactly after every step
+    (those that the start violates are enforced by the first step); with dynamic weights the rows
+    are those of the current weights, so a fixed surface point holds to first order. Dependent rows
+    (a point fixed twice, the corner that joined patches share) are dropped; contradictory ones are
+    an error.
   - **Weights.** With dynamic weights `J` depends on them: `M`, `D`, `K` and the constraint rows are
     rebuilt at every step from the current weights (the velocity-dependent inertia term of the paper
     is left out: it vanishes at rest and for fixed weights), and weights are kept at least
@@ -214,6 +219,12 @@ public:
       offset += Eigen::Index(m_ * nu * nv);
       patches_.push_back(std::move(p));
     }
+    if(m_ == 4)
+      for(std::size_t k = 0; k < patches_.size(); ++k)
+        for(std::size_t c = 0; c < patches_[k].rest_weights.size(); ++c)
+          if(patches_[k].rest_weights[c] < prm_.minimum_weight)
+            internal::throw_invalid_argument(where, "weight " + std::to_string(c) + " of patch " + std::to_string(k) +
+                                                      " is below the minimum weight");
     q_ = Eigen::VectorXd::Zero(offset);
     v_ = Eigen::VectorXd::Zero(offset);
     for(std::size_t k = 0; k < patches.size(); ++k) {
@@ -232,6 +243,14 @@ public:
         }
     }
   }
+
+  /// Where a data point's spring holds the surface: the patch and the parameters of its closest point.
+  struct Data_location
+  {
+    std::size_t patch = 0; ///< the patch
+    double u = 0;          ///< the parameter along `u`
+    double v = 0;          ///< the parameter along `v`
+  };
 
   /// \name State
   /// @{
@@ -344,7 +363,7 @@ public:
   */
   std::size_t add_point_load(std::size_t k, double u, double v, const Vector_3& f)
   {
-    check_patch(k, "Dynamic_nurbs_3::add_point_load");
+    check_parameters(k, u, v, "Dynamic_nurbs_3::add_point_load");
     if(!(internal::is_finite_number(f.x()) && internal::is_finite_number(f.y()) && internal::is_finite_number(f.z())))
       internal::throw_invalid_argument("Dynamic_nurbs_3::add_point_load", "the force is not finite");
     loads_.push_back(Load{k, u, v, to_eigen(f)});
@@ -359,7 +378,7 @@ public:
   std::size_t add_spring(std::size_t k, double u, double v, const Point_3& anchor, double stiffness)
   {
     constexpr const char* where = "Dynamic_nurbs_3::add_spring";
-    check_patch(k, where);
+    check_parameters(k, u, v, where);
     internal::check_positive(stiffness, where, "stiffness");
     if(!internal::is_finite_point_3(anchor))
       internal::throw_invalid_argument(where, "the anchor is not finite");
@@ -373,6 +392,8 @@ public:
   {
     if(s >= springs_.size())
       internal::throw_invalid_argument("Dynamic_nurbs_3::move_spring", "no spring " + std::to_string(s));
+    if(!internal::is_finite_point_3(anchor))
+      internal::throw_invalid_argument("Dynamic_nurbs_3::move_spring", "the anchor is not finite");
     springs_[s].anchor = to_eigen(anchor);
   }
 
@@ -404,7 +425,7 @@ public:
     }
     data_ = std::move(data);
     data_stiffness_ = stiffness;
-    data_at_.assign(data_.size(), Location{});
+    data_at_.assign(data_.size(), Data_location{});
     data_located_ = false;
     springs_changed_ = true;
   }
@@ -431,6 +452,27 @@ public:
       internal::throw_invalid_argument("Dynamic_nurbs_3::set_data_tangential_ratio",
                                        "parameter 'tangential_ratio' must be in (0, 1] (got " + std::to_string(tangential_ratio) + ")");
     data_ratio_ = tangential_ratio;
+    springs_changed_ = true;
+  }
+
+  /// The closest points of the data points found last.
+  const std::vector<Data_location>& data_locations() const { return data_at_; }
+
+  /*!
+    Sets the closest points of the data points (for example to go back to an earlier state; the
+    next `step()` or `update_closest_points()` starts its search from them).
+    \throws std::invalid_argument on a wrong number of locations or a location outside its patch's domain.
+  */
+  void set_data_locations(const std::vector<Data_location>& locations)
+  {
+    constexpr const char* where = "Dynamic_nurbs_3::set_data_locations";
+    if(locations.size() != data_.size())
+      internal::throw_invalid_argument(where, "expected " + std::to_string(data_.size()) + " locations (got " +
+                                                std::to_string(locations.size()) + ")");
+    for(const Data_location& l : locations)
+      check_parameters(l.patch, l.u, l.v, where);
+    data_at_ = locations;
+    data_located_ = true;
     springs_changed_ = true;
   }
 
@@ -489,9 +531,9 @@ public:
   void fix_surface_point(std::size_t k, double u, double v, const Point_3& target)
   {
     constexpr const char* where = "Dynamic_nurbs_3::fix_surface_point";
-    check_patch(k, where);
-    if(!internal::is_finite_point_3(target) || !std::isfinite(u) || !std::isfinite(v))
-      internal::throw_invalid_argument(where, "the parameters and the target must be finite");
+    check_parameters(k, u, v, where);
+    if(!internal::is_finite_point_3(target))
+      internal::throw_invalid_argument(where, "the target is not finite");
     Constraint c;
     c.type = Constraint::SURFACE_POINT;
     c.a = k;
@@ -505,7 +547,7 @@ public:
   /// Holds the surface point `(u, v)` of patch `k` where it is now.
   void fix_surface_point(std::size_t k, double u, double v)
   {
-    check_patch(k, "Dynamic_nurbs_3::fix_surface_point");
+    check_parameters(k, u, v, "Dynamic_nurbs_3::fix_surface_point");
     fix_surface_point(k, u, v, point(k, u, v));
   }
 
@@ -537,11 +579,11 @@ public:
       internal::throw_invalid_argument(where, "the sides have different degrees or knot vectors");
     normalize(ka);
     normalize(kb);
-    if(reversed)
+    if(reversed) {
       for(double& t : kb)
         t = 1 - t;
-    if(reversed)
       std::reverse(kb.begin(), kb.end());
+    }
     for(std::size_t r = 0; r < ka.size(); ++r)
       if(std::abs(ka[r] - kb[r]) > 1e-12)
         internal::throw_invalid_argument(where, "the sides have different knot vectors");
@@ -612,8 +654,8 @@ public:
     rhs.head(n) = mass_ * v_ + dt * (f - k * q_);
     if(r > 0)
       rhs.tail(r) = (constraint_values_ - constraint_matrix_ * q_) / dt;
-    const Eigen::VectorXd x = lu_->solve(rhs);
-    if(lu_->info() != Eigen::Success || !x.allFinite())
+    const Eigen::VectorXd x = lu_ ? Eigen::VectorXd(lu_->solve(rhs)) : Eigen::VectorXd(ldlt_->solve(rhs));
+    if(!x.allFinite())
       throw std::runtime_error(std::string(where) + ": the step diverged (a coordinate is not finite)");
     v_ = x.head(n);
     q_ += dt * v_;
@@ -686,7 +728,7 @@ public:
     const Sparse k = stiffness_ + ks;
     Eigen::VectorXd c = constraint_values_;
     Sparse cm = constraint_matrix_;
-    if(m_ == 4) { // the weights are held
+    if(m_ == 4) { // the weights are held (the rows that this makes redundant are dropped)
       std::vector<Eigen::Triplet<double> > t;
       const Eigen::Index rows = cm.rows(), nw = q_.size() / 4;
       Sparse held(rows + nw, q_.size());
@@ -696,10 +738,11 @@ public:
       for(Eigen::Index w = 0; w < nw; ++w)
         t.emplace_back(rows + w, 4 * w + 3, 1.0);
       held.setFromTriplets(t.begin(), t.end());
-      cm = held;
       c.conservativeResize(rows + nw);
       for(Eigen::Index w = 0; w < nw; ++w)
         c(rows + w) = q_(4 * w + 3);
+      independent_rows(held, c, where);
+      cm = held;
     }
     const char* singular = ": the stiffness is singular on the free coordinates or the constraints are redundant"
                            " (fix points or add springs)";
@@ -746,11 +789,6 @@ private:
     double u, v;
     Eigen::Vector3d anchor;
     double k;
-  };
-  struct Location
-  {
-    std::size_t patch = 0;
-    double u = 0, v = 0;
   };
   struct Constraint
   {
@@ -799,6 +837,16 @@ private:
     if(k >= patches_.size())
       internal::throw_invalid_argument(where, "no patch " + std::to_string(k) + " (there are " +
                                                 std::to_string(patches_.size()) + ")");
+  }
+  // a material point (u, v) of patch k: finite and in the domain (to rounding)
+  void check_parameters(std::size_t k, double u, double v, const char* where) const
+  {
+    check_patch(k, where);
+    const auto du = patches_[k].bu.domain(), dv = patches_[k].bv.domain();
+    const double tu = 1e-12 * (du.second - du.first), tv = 1e-12 * (dv.second - dv.first);
+    if(!(u >= du.first - tu && u <= du.second + tu && v >= dv.first - tv && v <= dv.second + tv))
+      internal::throw_invalid_argument(where, "the parameters (" + std::to_string(u) + ", " + std::to_string(v) +
+                                                ") are not in the domain of patch " + std::to_string(k));
   }
   Eigen::Index dof(std::size_t k, std::size_t c) const { return patches_[k].offset + Eigen::Index(m_ * c); }
   double weight(std::size_t k, std::size_t c) const { return m_ == 4 ? q_(dof(k, c) + 3) : patches_[k].rest_weights[c]; }
@@ -860,9 +908,6 @@ private:
       l.R[std::size_t(t)].resize(L);
     }
     std::array<double, 6> W{};
-    std::array<Eigen::Vector3d, 6> A; // sum w p N (derivatives)
-    for(auto& a : A)
-      a.setZero();
     std::vector<Eigen::Vector3d> P(L);
     std::vector<double> w(L);
     for(Eigen::Index b = 0; b < Nv.cols(); ++b)
@@ -878,7 +923,6 @@ private:
           const double n = Nu(du[t], a) * Nv(dv[t], b);
           N[std::size_t(t)][x] = n;
           W[std::size_t(t)] += w[x] * n;
-          A[std::size_t(t)] += w[x] * n * P[x];
         }
       }
     // phi = N / W and its derivatives by the quotient rule; R = w phi
@@ -961,12 +1005,13 @@ private:
         }
     }
   }
-  void scatter(std::size_t k, const Local& l, const Eigen::MatrixXd& e, std::vector<Eigen::Triplet<double> >& t) const
+  void scatter(std::size_t k, const std::vector<std::size_t>& index, const Eigen::MatrixXd& e,
+               std::vector<Eigen::Triplet<double> >& t) const
   {
-    const std::size_t L = l.index.size();
+    const std::size_t L = index.size();
     for(std::size_t a = 0; a < L; ++a)
       for(std::size_t b = 0; b < L; ++b) {
-        const Eigen::Index da = dof(k, l.index[a]), db = dof(k, l.index[b]);
+        const Eigen::Index da = dof(k, index[a]), db = dof(k, index[b]);
         for(int x = 0; x < int(m_); ++x)
           for(int y = 0; y < int(m_); ++y) {
             const double val = e(Eigen::Index(m_ * a) + x, Eigen::Index(m_ * b) + y);
@@ -1012,23 +1057,23 @@ private:
       const double inertia = m_ == 4 ? prm_.weight_inertia * prm_.mass_density * scale2() : 0.;
       for(std::size_t k = 0; k < patches_.size(); ++k) {
         Eigen::MatrixXd em, ek;
-        std::size_t first = std::size_t(-1);
+        bool open = false; // an element is being summed
         Local last;
         // one element matrix per knot span (its quadrature points share their local functions)
         auto flush = [&] {
-          if(first != std::size_t(-1)) {
-            scatter(k, last, em, tm);
-            scatter(k, last, ek, tk);
+          if(open) {
+            scatter(k, last.index, em, tm);
+            scatter(k, last.index, ek, tk);
           }
         };
         for_each_quadrature_point(k, [&](double u, double v, double jw) {
           Local l = local(k, u, v, bending ? 2 : 1);
-          if(first == std::size_t(-1) || l.index != last.index) {
+          if(!open || l.index != last.index) {
             flush();
             const Eigen::Index size = Eigen::Index(m_ * l.index.size());
             em = Eigen::MatrixXd::Zero(size, size);
             ek = Eigen::MatrixXd::Zero(size, size);
-            first = 0;
+            open = true;
           }
           add_jtj(l, 0, prm_.mass_density * jw, em);
           if(m_ == 4) // the weights' extra inertia: weight_inertia mu size^2 int phi_a phi_b (phi = N / W = R / w)
@@ -1123,8 +1168,58 @@ private:
     constraint_matrix_.resize(Eigen::Index(values.size()), q_.size());
     constraint_matrix_.setFromTriplets(t.begin(), t.end());
     constraint_values_ = Eigen::Map<const Eigen::VectorXd>(values.data(), Eigen::Index(values.size()));
+    independent_rows(constraint_matrix_, constraint_values_, "Dynamic_nurbs_3");
     constraints_built_ = true;
     factorized_ = false;
+  }
+
+  // Keeps a set of linearly independent rows of C p = c (a point fixed twice, the corner that
+  // three joined patches share, ... give dependent rows, which would make the saddle-point system
+  // singular); throws if a dropped row contradicts the kept ones.
+  static void independent_rows(Sparse& C, Eigen::VectorXd& c, const char* where)
+  {
+    if(C.rows() == 0)
+      return;
+    // only the columns that the constraints touch
+    std::vector<Eigen::Index> cols;
+    std::vector<Eigen::Index> map(std::size_t(C.cols()), -1);
+    for(Eigen::Index col = 0; col < C.outerSize(); ++col)
+      for(Sparse::InnerIterator it(C, col); it; ++it)
+        if(map[std::size_t(it.col())] < 0) {
+          map[std::size_t(it.col())] = Eigen::Index(cols.size());
+          cols.push_back(it.col());
+        }
+    Eigen::MatrixXd ct = Eigen::MatrixXd::Zero(Eigen::Index(cols.size()), C.rows()); // C^T on those columns
+    for(Eigen::Index col = 0; col < C.outerSize(); ++col)
+      for(Sparse::InnerIterator it(C, col); it; ++it)
+        ct(map[std::size_t(it.col())], it.row()) = it.value();
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(ct);
+    qr.setThreshold(1e-10);
+    const Eigen::Index rank = qr.rank();
+    if(rank == C.rows())
+      return;
+    std::vector<Eigen::Index> kept(qr.colsPermutation().indices().data(), qr.colsPermutation().indices().data() + rank);
+    std::sort(kept.begin(), kept.end());
+    // the dropped rows must follow from the kept ones: a least-squares solution of all rows fits them all
+    const Eigen::VectorXd x = Eigen::MatrixXd(ct.transpose()).completeOrthogonalDecomposition().solve(c);
+    const Eigen::VectorXd residual = ct.transpose() * x - c;
+    if(!(residual.cwiseAbs().maxCoeff() <= 1e-9 * (1 + c.cwiseAbs().maxCoeff() + x.cwiseAbs().maxCoeff())))
+      throw std::runtime_error(std::string(where) + ": the constraints contradict each other");
+    std::vector<Eigen::Index> row_of(std::size_t(C.rows()), -1);
+    for(std::size_t r = 0; r < kept.size(); ++r)
+      row_of[std::size_t(kept[r])] = Eigen::Index(r);
+    std::vector<Eigen::Triplet<double> > t;
+    for(Eigen::Index col = 0; col < C.outerSize(); ++col)
+      for(Sparse::InnerIterator it(C, col); it; ++it)
+        if(row_of[std::size_t(it.row())] >= 0)
+          t.emplace_back(row_of[std::size_t(it.row())], it.col(), it.value());
+    Sparse reduced(rank, C.cols());
+    reduced.setFromTriplets(t.begin(), t.end());
+    Eigen::VectorXd values(rank);
+    for(std::size_t r = 0; r < kept.size(); ++r)
+      values(Eigen::Index(r)) = c(kept[r]);
+    C = std::move(reduced);
+    c = std::move(values);
   }
 
   static Sparse saddle(const Sparse& s, const Sparse& c)
@@ -1147,6 +1242,15 @@ private:
 
   void factorize(const Sparse& s, const char* where)
   {
+    if(constraint_matrix_.rows() == 0) { // S alone is symmetric positive definite
+      auto ldlt = std::make_shared<Eigen::SimplicialLDLT<Sparse> >(s);
+      if(ldlt->info() != Eigen::Success)
+        throw std::runtime_error(std::string(where) + ": the system could not be factorized");
+      ldlt_ = std::move(ldlt);
+      lu_.reset();
+      factorized_ = true;
+      return;
+    }
     const Sparse kkt = saddle(s, constraint_matrix_);
     auto lu = std::make_shared<Eigen::SparseLU<Sparse> >();
     lu->analyzePattern(kkt);
@@ -1155,6 +1259,7 @@ private:
       throw std::runtime_error(std::string(where) +
                                ": the system could not be factorized (redundant or contradictory constraints?)");
     lu_ = std::move(lu);
+    ldlt_.reset();
     factorized_ = true;
   }
 
@@ -1218,7 +1323,7 @@ private:
     // a closest point on the border of the domain is not a foot point (the data point lies beyond the
     // border): there the whole distance counts, so the spring is isotropic
     for(std::size_t i = 0; i < data_.size(); ++i) {
-      const Location& at = data_at_[i];
+      const Data_location& at = data_at_[i];
       const Patch& p = patches_[at.patch];
       const auto du = p.bu.domain(), dv = p.bv.domain();
       const bool border = (!p.bu.is_periodic() && (at.u <= du.first || at.u >= du.second)) ||
@@ -1226,11 +1331,8 @@ private:
       add_spring_at(at.patch, at.u, at.v, data_[i], data_stiffness_, border ? 1. : data_ratio_);
     }
     std::vector<Eigen::Triplet<double> > t;
-    for(const auto& element : elements) {
-      Local l;
-      l.index = element.second.index;
-      scatter(element.second.patch, l, element.second.e, t);
-    }
+    for(const auto& element : elements)
+      scatter(element.second.patch, element.second.index, element.second.e, t);
     ks.resize(n, n);
     ks.setFromTriplets(t.begin(), t.end());
   }
@@ -1253,6 +1355,10 @@ private:
       const Eigen::Vector3d r = l.s[0] - x;
       best = r.squaredNorm();
       const double g0 = l.s[1].dot(r), g1 = l.s[2].dot(r);
+      // at a foot point the residual is normal to the surface (to rounding)
+      const double rn = std::sqrt(best);
+      if(std::abs(g0) <= 1e-13 * l.s[1].norm() * rn && std::abs(g1) <= 1e-13 * l.s[2].norm() * rn)
+        break;
       double h00 = l.s[1].squaredNorm() + l.s[3].dot(r), h01 = l.s[1].dot(l.s[2]) + l.s[4].dot(r),
              h11 = l.s[2].squaredNorm() + l.s[5].dot(r);
       double det = h00 * h11 - h01 * h01;
@@ -1311,14 +1417,14 @@ private:
             const double d2 = (Eigen::Vector3d(s[0], s[1], s[2]) - data_[i]).squaredNorm();
             if(d2 < best[i]) {
               best[i] = d2;
-              data_at_[i] = Location{k, s[3], s[4]};
+              data_at_[i] = Data_location{k, s[3], s[4]};
             }
           }
       }
       data_located_ = true;
     }
     for(std::size_t i = 0; i < data_.size(); ++i) {
-      Location& at = data_at_[i];
+      Data_location& at = data_at_[i];
       double u = at.u, v = at.v;
       project(at.patch, data_[i], u, v);
       at.u = u;
@@ -1332,14 +1438,16 @@ private:
   Eigen::VectorXd q_, v_;
   Sparse mass_, stiffness_, constraint_matrix_;
   Eigen::VectorXd constraint_values_;
-  std::shared_ptr<Eigen::SparseLU<Sparse> > lu_; // shared by copies until one factorizes again
+  // the factorization of the step's system, shared by copies until one factorizes again
+  std::shared_ptr<Eigen::SparseLU<Sparse> > lu_;
+  std::shared_ptr<Eigen::SimplicialLDLT<Sparse> > ldlt_;
   bool assembled_ = false, factorized_ = false, constraints_built_ = false, springs_changed_ = true;
   Force_field field_;
   std::vector<Load> loads_;
   std::vector<Spring> springs_;
   std::vector<Constraint> constraints_;
   std::vector<Eigen::Vector3d> data_;
-  std::vector<Location> data_at_;
+  std::vector<Data_location> data_at_;
   double data_stiffness_ = 0, data_ratio_ = 1;
   bool data_located_ = false;
   Lagrangian_dynamics_status status_;
@@ -1364,7 +1472,7 @@ struct Dynamic_nurbs_fitting_parameters
   /// The most iterations (closest points, then the rest state).
   std::size_t maximum_number_of_iterations = 200;
   /// The fit stops when no control point moves by more than this times the size of the data (`>= 0`).
-  double tolerance = 1e-12;
+  double tolerance = 1e-9;
 };
 
 /*!
@@ -1388,10 +1496,16 @@ struct Dynamic_nurbs_fit_result
   `points`: every point pulls on its closest point of the patch with a spring (the data forces of
   `Dynamic_nurbs_3::set_data_points()`); each iteration finds the closest points again, then takes
   the rest state of the dynamics under those springs (`Dynamic_nurbs_3::static_solution()`: the
-  damped motion would settle there). The rest state with fixed closest points is the linear
-  least-squares fit `min sum |s(u_k, v_k) - x_k|^2 + E(s)` (`E` the small `smoothing` energy), so
-  the iterations are those of a least-squares fit with parameter correction (closest points), and
-  on data from a NURBS with the same bases they recover it.
+  damped motion would settle there). With plain springs (`tangential_ratio` 1) the rest state for
+  fixed closest points is the linear least-squares fit `min sum |s(u_k, v_k) - x_k|^2 + E(s)` (`E`
+  the small `smoothing` energy): a least-squares fit with parameter correction. The springs are
+  softer across the normal (the point-to-plane distance, which converges much faster), their
+  tangential ratio set as in Levenberg-Marquardt: divided by 10 after an iteration that lowers the
+  mean squared distance, multiplied by 10 (and the iteration undone) after one that does not; the
+  fit stops when the control points stop moving or even plain springs do not lower the distance.
+  On points of a NURBS with the same bases and weights it finds the surface (the distances vanish);
+  the control points themselves are determined only as far as the points determine them (sliding a
+  surface within itself is cheap).
 
   \tparam PointRange a range of `GeomTraits::Point_3`
   \throws std::invalid_argument if there are fewer points than control points, a point is not
@@ -1444,6 +1558,7 @@ Dynamic_nurbs_fit_result<GeomTraits> fit_dynamic_nurbs(const PointRange& points,
     result.iterations = it + 1;
     model.set_data_tangential_ratio(ratio);
     const Eigen::VectorXd before = model.generalized_coordinates();
+    const auto located = model.data_locations();
     Eigen::VectorXd p;
     try {
       p = model.static_solution();
@@ -1459,13 +1574,13 @@ Dynamic_nurbs_fit_result<GeomTraits> fit_dynamic_nurbs(const PointRange& points,
     const double change = (p - before).cwiseAbs().maxCoeff();
     if(e <= error) {
       error = e;
-      ratio = (std::max)(1e-12, 0.1 * ratio);
+      ratio = (std::max)(1e-8, 0.1 * ratio);
       result.converged = change <= options.tolerance * size || std::sqrt(e) <= 1e-15 * size;
     } else {
       model.set_generalized_coordinates(before);
-      model.update_closest_points();
-      if(ratio >= 1) // no better point on the path
-        result.converged = change <= options.tolerance * size;
+      model.set_data_locations(located);
+      if(ratio >= 1) // even the plain springs do not lower the distances: a (local) minimum
+        break;
       ratio = (std::min)(1., 10 * ratio);
     }
   }

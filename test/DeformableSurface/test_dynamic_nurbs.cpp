@@ -259,6 +259,8 @@ TEST_CASE("joined patches stay C0 or C1 across their common side", "[dynamic_nur
     // the second patch starts 0.1 away: the first step closes the gap
     Model model(std::vector<Surface>{flat_patch(3, 5), flat_patch(3, 5, 1.1)}, prm);
     model.join(0, DS::Patch_side::U_MAX, 1, DS::Patch_side::U_MIN, continuity);
+    if(continuity == DS::Patch_continuity::C1) // dependent rows: the same join twice, the seam's corner held on both sides
+      model.join(0, DS::Patch_side::U_MAX, 1, DS::Patch_side::U_MIN, DS::Patch_continuity::C0);
     model.fix_control_point(0, 0, 0);
     model.fix_control_point(0, 0, 4);
     model.fix_control_point(1, 4, 0);
@@ -295,6 +297,58 @@ TEST_CASE("joined patches stay C0 or C1 across their common side", "[dynamic_nur
     Model tube(std::vector<Surface>{Surface(periodic, Basis::uniform(3, 5, DS::Knot_vector_type::CLAMPED), c), flat_patch(3, 5)}, prm);
     CHECK_THROWS_WITH(tube.join(0, DS::Patch_side::U_MIN, 1, DS::Patch_side::U_MAX), Catch::Contains("clamped end"));
   }
+}
+
+TEST_CASE("four patches around a corner: dependent join rows are dropped", "[dynamic_nurbs]")
+{
+  // a 2 x 2 arrangement: every pair of neighbours joined C0, so the centre control point is held
+  // equal four times over (three of the rows are dependent)
+  DS::Dynamic_nurbs_parameters prm;
+  prm.convergence_tolerance = 1e-10;
+  auto patch = [](double x0, double y0) {
+    const Surface s = flat_patch(2, 4);
+    std::vector<Point> c;
+    for(std::size_t j = 0; j < 4; ++j)
+      for(std::size_t i = 0; i < 4; ++i)
+        c.emplace_back(s.control_point(i, j).x() + x0, s.control_point(i, j).y() + y0, 0);
+    return Surface(s.basis_u(), s.basis_v(), c);
+  };
+  Model model(std::vector<Surface>{patch(0, 0), patch(1, 0), patch(0, 1), patch(1, 1)}, prm);
+  model.join(0, DS::Patch_side::U_MAX, 1, DS::Patch_side::U_MIN);
+  model.join(2, DS::Patch_side::U_MAX, 3, DS::Patch_side::U_MIN);
+  model.join(0, DS::Patch_side::V_MAX, 2, DS::Patch_side::V_MIN);
+  model.join(1, DS::Patch_side::V_MAX, 3, DS::Patch_side::V_MIN);
+  model.fix_control_point(0, 0, 0);
+  model.fix_control_point(1, 3, 0);
+  model.fix_control_point(2, 0, 3);
+  model.fix_control_point(3, 3, 3);
+  model.set_force_field([](const Point&, const Vector&) { return Vector(0, 0, -1); });
+  const auto status = model.run();
+  CHECK(status.settled);
+  // the four patches meet at the centre, which sagged most
+  const Eigen::Vector3d centre = eig(model.point(0, 1, 1));
+  for(std::size_t k = 1; k < 4; ++k)
+    CHECK((eig(model.point(k, k % 2 ? 0 : 1, k / 2 ? 0 : 1)) - centre).norm() < 1e-10);
+  CHECK(centre.z() < model.point(0, 0.5, 0.5).z());
+  CHECK((model.generalized_coordinates() - model.static_solution()).cwiseAbs().maxCoeff() < 1e-7);
+}
+
+TEST_CASE("the static solution with dynamic weights holds the weights and the constraints", "[dynamic_nurbs]")
+{
+  DS::Dynamic_nurbs_parameters prm;
+  prm.dynamic_weights = true;
+  Model model(flat_patch(2, 4), prm);
+  model.fix_control_point(0, 0, 0); // also fixes its weight: a row the held weights repeat
+  model.fix_control_point(0, 3, 3);
+  model.fix_control_point(0, 3, 0);
+  model.add_point_load(0, 0.5, 0.5, Vector(0, 0, -1));
+  const Eigen::VectorXd p = model.static_solution();
+  const Eigen::VectorXd q = model.generalized_coordinates();
+  for(Eigen::Index d = 3; d < p.size(); d += 4)
+    CHECK(p(d) == Approx(q(d)).margin(1e-12));
+  CHECK(p.segment<3>(0).isApprox(q.segment<3>(0), 1e-12));
+  model.set_generalized_coordinates(p);
+  CHECK(model.point(0, 0.5, 0.5).z() < 0);
 }
 
 TEST_CASE("dynamic weights: the rational D-NURBS moves its weights and keeps them positive", "[dynamic_nurbs]")
@@ -384,6 +438,26 @@ TEST_CASE("fitting a patch to points on a known NURBS recovers it", "[dynamic_nu
     CHECK(moving.run().settled);
     CHECK((moving.generalized_coordinates() - moving.static_solution()).cwiseAbs().maxCoeff() < 1e-9);
   }
+  SECTION("a start far away: the fit never ends worse than it started, and stops")
+  {
+    std::vector<Point> points;
+    for(int k = 0; k < 400; ++k)
+      points.push_back(truth.point(uniform(rng), uniform(rng)));
+    const Surface start = perturbed(0.3);
+    Model probe(start);
+    probe.set_data_points(points, 1.0);
+    probe.update_closest_points();
+    double before = 0;
+    for(double d : probe.data_squared_distances())
+      before += d;
+    before = std::sqrt(before / 400);
+    DS::Dynamic_nurbs_fitting_parameters options;
+    options.maximum_number_of_iterations = 60;
+    const auto fit = DS::fit_dynamic_nurbs(points, start, options);
+    INFO("before " << before << " after " << fit.rms_distance << " iterations " << fit.iterations);
+    CHECK(fit.rms_distance < 0.1 * before);
+    CHECK(fit.surface.point(0.5, 0.5).z() == Approx(truth.point(0.5, 0.5).z()).margin(0.05));
+  }
   SECTION("points without parameters: springs to the closest points")
   {
     // 2000 points: with 400 the corners' spans hold too few to pin the surface to 1e-6
@@ -436,10 +510,23 @@ TEST_CASE("bad input gets a clear error", "[dynamic_nurbs]")
   CHECK_THROWS_WITH(model.static_solution(), Catch::Contains("singular"));
   // the model is unchanged by the failures
   CHECK(model.generalized_coordinates() == Model(flat_patch(3, 4)).generalized_coordinates());
-  // the same control point fixed twice: redundant constraints
-  model.fix_control_point(0, 0, 0);
-  model.fix_control_point(0, 0, 0);
-  CHECK_THROWS_WITH(model.step(), Catch::Contains("constraints"));
+  // out of the domain, not finite
+  CHECK_THROWS_WITH(model.fix_surface_point(0, 1.5, 0.5), Catch::Contains("not in the domain"));
+  CHECK_THROWS_WITH(model.add_spring(0, std::nan(""), 0.5, Point(0, 0, 0), 1), Catch::Contains("not in the domain"));
+  // contradictory constraints: one surface point held at two places
+  model.fix_surface_point(0, 0.5, 0.5, Point(0.5, 0.5, 0));
+  model.fix_surface_point(0, 0.5, 0.5, Point(0.5, 0.5, 1));
+  CHECK_THROWS_WITH(model.step(), Catch::Contains("contradict"));
+  CHECK(model.generalized_coordinates() == Model(flat_patch(3, 4)).generalized_coordinates());
+  // the rest weights must not be below the minimum weight
+  DS::Dynamic_nurbs_parameters rational;
+  rational.dynamic_weights = true;
+  rational.minimum_weight = 0.5;
+  std::vector<double> w(16, 1.0);
+  w[5] = 0.25;
+  const Surface light(flat_patch(3, 4).basis_u(), flat_patch(3, 4).basis_v(),
+                      std::vector<Point>(16, Point(0, 0, 0)), w);
+  CHECK_THROWS_WITH(Model(light, rational), Catch::Contains("weight 5 of patch 0 is below the minimum weight"));
   // the fit
   std::vector<Point> few(10, Point(0, 0, 0));
   CHECK_THROWS_WITH(DS::fit_dynamic_nurbs(few, flat_patch(3, 4)), Catch::Contains("only 10 points"));
