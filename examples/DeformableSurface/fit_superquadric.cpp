@@ -12,6 +12,7 @@
 // summary gives its parameters: the semi-axes size_x = a a1, ..., the squareness e1 (latitude, the
 // profile along the model's z axis) and e2 (longitude, the cross-section), the tapering t1 t2,
 // the bending b, and the distances of the points to the model.
+#include "example_clouds.h"
 #include "example_images.h"
 #include "example_support.h"
 
@@ -32,6 +33,7 @@
 #include <iomanip>
 #include <iostream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -87,64 +89,6 @@ std::vector<Point> cylinder_points(std::size_t n)
   return out;
 }
 
-// n points on the faces of a mesh, uniformly by area (seeded)
-std::vector<Point> sample_mesh(const Mesh& m, std::size_t n)
-{
-  std::vector<std::array<Point, 3> > triangles;
-  std::vector<double> cumulated;
-  double total = 0;
-  for(auto f : faces(m)) {
-    std::vector<Point> p;
-    for(auto v : vertices_around_face(halfedge(f, m), m))
-      p.push_back(m.point(v));
-    for(std::size_t k = 1; k + 1 < p.size(); ++k) { // a fan, for polygons
-      triangles.push_back({{p[0], p[k], p[k + 1]}});
-      total += std::sqrt(CGAL::to_double(CGAL::squared_area(p[0], p[k], p[k + 1])));
-      cumulated.push_back(total);
-    }
-  }
-  if(!(total > 0))
-    throw std::runtime_error("the mesh has no area to sample");
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> A(0, 1);
-  std::vector<Point> out;
-  for(std::size_t i = 0; i < n; ++i) {
-    const std::size_t t = std::size_t(std::lower_bound(cumulated.begin(), cumulated.end(), A(rng) * total) - cumulated.begin());
-    const auto& tri = triangles[std::min(t, triangles.size() - 1)];
-    double s = A(rng), r = A(rng);
-    if(s + r > 1) {
-      s = 1 - s;
-      r = 1 - r;
-    }
-    out.push_back(tri[0] + s * (tri[1] - tri[0]) + r * (tri[2] - tri[0]));
-  }
-  return out;
-}
-
-std::vector<Point> read_input(const std::string& input, std::size_t n)
-{
-  if(!std::ifstream(input))
-    throw std::runtime_error("cannot open '" + input + "'");
-  const std::string ext = ds_example::extension(input);
-  if(ext == "off" || ext == "ply" || ext == "obj" || ext == "stl") {
-    Mesh m;
-    if(CGAL::IO::read_polygon_mesh(input, m) && num_faces(m) > 0)
-      return sample_mesh(m, n);
-    if(ext == "off")
-      throw std::runtime_error("cannot read a mesh from '" + input + "'");
-  }
-  std::vector<Point> points;
-  CGAL::IO::read_points(input, std::back_inserter(points));
-  if(points.empty())
-    throw std::runtime_error("cannot read points from '" + input + "'");
-  if(points.size() > n) { // every k-th point
-    std::vector<Point> kept;
-    for(std::size_t i = 0; i < n; ++i)
-      kept.push_back(points[i * points.size() / n]);
-    points.swap(kept);
-  }
-  return points;
-}
 } // namespace
 
 int main(int argc, char** argv)
@@ -173,7 +117,7 @@ int main(int argc, char** argv)
     else if(input == "cylinder")
       points = cylinder_points(std::size_t(n));
     else
-      points = read_input(input, std::size_t(n));
+      points = ds_example::read_or_sample_points<Point>(input, std::size_t(n));
     std::cerr << "input " << input << ": " << points.size() << " points\n";
 
     DS::Superquadric_fit_parameters prm;
@@ -204,27 +148,12 @@ int main(int argc, char** argv)
     if(cl.has("picture")) {
       // the model in tan, every data point as a small red octahedron
       ds_example::Mesh_picture picture(20, -60, 800, 700);
-      for(auto f : faces(mesh)) {
-        std::vector<std::array<double, 3> > c;
-        for(auto v : vertices_around_face(halfedge(f, mesh), mesh))
-          c.push_back({mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()});
-        picture.add_triangle(c[0], c[1], c[2], {225, 200, 120});
-      }
+      picture.add_mesh(mesh, {225, 200, 120});
       const CGAL::Bbox_3 box = CGAL::bbox_3(points.begin(), points.end());
       const double s = 0.006 * std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                          CGAL::square(box.zmax() - box.zmin()));
-      for(const Point& p : points) {
-        const std::array<double, 3> c = {p.x(), p.y(), p.z()};
-        for(int sx : {-1, 1})
-          for(int sy : {-1, 1})
-            for(int sz : {-1, 1}) {
-              std::array<double, 3> a = c, b = c, d = c;
-              a[0] += sx * s;
-              b[1] += sy * s;
-              d[2] += sz * s;
-              picture.add_triangle(a, b, d, {210, 40, 40});
-            }
-      }
+      for(const Point& p : points)
+        picture.add_marker({p.x(), p.y(), p.z()}, s, {210, 40, 40});
       picture.write(cl.get("picture"));
       std::cerr << "wrote " << cl.get("picture") << '\n';
     }
@@ -243,7 +172,9 @@ int main(int argc, char** argv)
     ds_example::summary("t1", p.t1);
     ds_example::summary("t2", p.t2);
     ds_example::summary("b", p.b);
-    ds_example::summary("center", std::to_string(p.center[0]) + "," + std::to_string(p.center[1]) + "," + std::to_string(p.center[2]));
+    std::ostringstream center;
+    center << std::setprecision(17) << p.center[0] << ',' << p.center[1] << ',' << p.center[2];
+    ds_example::summary("center", center.str());
     ds_example::summary("local", prm.local_deformation ? 1 : 0);
     ds_example::summary("vertices", num_vertices(mesh));
     ds_example::summary("faces", num_faces(mesh));

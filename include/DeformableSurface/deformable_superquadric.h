@@ -7,10 +7,12 @@
 /// dynamic models of Terzopoulos and Metaxas, with local displacements, fitted to points.
 
 #include <DeformableSurface/internal/checks.h>
+#include <DeformableSurface/internal/eigen_conversions.h>
 #include <DeformableSurface/parametric_surface.h>
 #include <DeformableSurface/visitor.h>
 
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/number_type_config.h>
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
@@ -57,8 +59,6 @@ struct Superquadric_parameters
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-constexpr double sq_pi = 3.14159265358979323846;
-
 // sgn(x) |x|^e, with 0 at 0
 inline double sq_spow(double x, double e)
 {
@@ -69,6 +69,27 @@ inline double sq_spow(double x, double e)
 
 // cos and sin whose values at the multiples of pi / 2 are exactly 0 (so the poles coincide)
 inline double sq_snap(double c) { return std::abs(c) < 1e-15 ? 0.0 : c; }
+
+// the cosines and sines of (u, v), v clamped to [-pi/2, pi/2]
+struct Sq_trig
+{
+  double cu, su, cv, sv;
+};
+inline Sq_trig sq_trig(double u, double v)
+{
+  v = std::clamp(v, -CGAL_PI / 2, CGAL_PI / 2);
+  return Sq_trig{sq_snap(std::cos(u)), sq_snap(std::sin(u)), sq_snap(std::cos(v)), sq_snap(std::sin(v))};
+}
+
+// the semi-axis a a_{i+1} along the model's axis i
+inline double sq_semi_axis(const Superquadric_parameters& p, int i) { return p.a * (i == 0 ? p.a1 : (i == 1 ? p.a2 : p.a3)); }
+
+inline Eigen::Quaterniond sq_quaternion(const Superquadric_parameters& p)
+{
+  return Eigen::Quaterniond(p.rotation[0], p.rotation[1], p.rotation[2], p.rotation[3]);
+}
+
+inline Eigen::Matrix3d sq_rotation_matrix(const Superquadric_parameters& p) { return sq_quaternion(p).toRotationMatrix(); }
 
 inline double& sq_shape_parameter(Superquadric_parameters& p, int k)
 {
@@ -93,7 +114,7 @@ inline Eigen::Vector3d sq_undeformed(const Superquadric_parameters& p, double cu
                          p.a * p.a3 * sq_spow(sv, p.e1));
 }
 
-// tapering then bending: x' = (t1 z / A3 + 1) x, y' = (t2 z / A3 + 1) y, then x'' = x' + b z^2 / A3
+// tapering then bending: x' = (t1 z / A3 + 1) x, y' = (t2 z / A3 + 1) y, then x_b = x' + b z^2 / A3
 inline Eigen::Vector3d sq_deform(const Superquadric_parameters& p, const Eigen::Vector3d& x)
 {
   const double A3 = p.a * p.a3, zeta = x.z() / A3;
@@ -112,13 +133,38 @@ inline Eigen::Matrix3d sq_deformation_jacobian(const Superquadric_parameters& p,
   return J;
 }
 
-// the inverse of sq_deform (beyond the apex of a tapering, where 1 + t z / A3 <= 0, the factor is
-// held at 1e-12: the point is outside anyway, as |z| > A3 there)
+// the tapering factor 1 + t zeta, held at 1e-12 beyond the apex of the tapering (where it would
+// be <= 0; the point is outside anyway, as |z| > A3 there); `clamped` tells which
+inline double sq_taper_factor(double t, double zeta, bool& clamped)
+{
+  const double f = t * zeta + 1;
+  clamped = !(f > 1e-12);
+  return clamped ? 1e-12 : f;
+}
+
+// the inverse of sq_deform (with the tapering factors clamped beyond an apex)
 inline Eigen::Vector3d sq_undeform(const Superquadric_parameters& p, const Eigen::Vector3d& X)
 {
   const double A3 = p.a * p.a3, zeta = X.z() / A3;
-  const double f1 = (std::max)(p.t1 * zeta + 1, 1e-12), f2 = (std::max)(p.t2 * zeta + 1, 1e-12);
+  bool c1, c2;
+  const double f1 = sq_taper_factor(p.t1, zeta, c1), f2 = sq_taper_factor(p.t2, zeta, c2);
   return Eigen::Vector3d((X.x() - p.b * X.z() * zeta) / f1, X.y() / f2, X.z());
+}
+
+// d sq_undeform / dX at X: the inverse of sq_deformation_jacobian where no tapering factor is
+// clamped, and the derivative of the clamped map beyond an apex (the factor is constant there)
+inline Eigen::Matrix3d sq_undeform_jacobian(const Superquadric_parameters& p, const Eigen::Vector3d& X)
+{
+  const double A3 = p.a * p.a3, zeta = X.z() / A3;
+  bool c1, c2;
+  const double f1 = sq_taper_factor(p.t1, zeta, c1), f2 = sq_taper_factor(p.t2, zeta, c2);
+  const double x0 = (X.x() - p.b * X.z() * zeta) / f1, y0 = X.y() / f2;
+  Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
+  J(0, 0) = 1 / f1;
+  J(0, 2) = -(2 * p.b * zeta + (c1 ? 0.0 : p.t1 * x0 / A3)) / f1;
+  J(1, 1) = 1 / f2;
+  J(1, 2) = -(c2 ? 0.0 : p.t2 * y0 / A3) / f2;
+  return J;
 }
 
 inline Eigen::Vector3d sq_shape_point(const Superquadric_parameters& p, double cu, double su, double cv, double sv)
@@ -148,30 +194,61 @@ inline Eigen::Vector3d sq_undeformed_normal(const Superquadric_parameters& p, do
   return Eigen::Vector3d(P * lx / (p.a * p.a1), P * ly / (p.a * p.a2), Q * m / (p.a * p.a3));
 }
 
-// the inside-outside function of the undeformed superellipsoid
+// the inside-outside function of the undeformed superellipsoid. With m = max(|X|, |Y|) and
+// (X, Y) = m (x, y): (|X|^(2/e2) + |Y|^(2/e2))^(e2/e1) = m^(2/e1) g^(e2/e1), g = |x|^(2/e2) + |y|^(2/e2)
+// in [1, 2], so that nothing underflows near the axis (nor overflows before the result does)
 inline double sq_F0(const Superquadric_parameters& p, const Eigen::Vector3d& x)
 {
   const double X = x.x() / (p.a * p.a1), Y = x.y() / (p.a * p.a2), Z = x.z() / (p.a * p.a3);
-  const double g = std::pow(std::abs(X), 2 / p.e2) + std::pow(std::abs(Y), 2 / p.e2);
-  return std::pow(g, p.e2 / p.e1) + std::pow(std::abs(Z), 2 / p.e1);
+  const double m = (std::max)(std::abs(X), std::abs(Y));
+  double F = std::pow(std::abs(Z), 2 / p.e1);
+  if(m > 0) {
+    const double g = std::pow(std::abs(X) / m, 2 / p.e2) + std::pow(std::abs(Y) / m, 2 / p.e2);
+    F += std::pow(m, 2 / p.e1) * std::pow(g, p.e2 / p.e1);
+  }
+  return F;
 }
 
+// its gradient, normalized as sq_F0: dF/dX = (2/e1) m^(2/e1 - 1) g^(e2/e1 - 1) x^(2/e2 - 1) / A1
+// (finite off the axis for every squareness; 0 on it, where F is not differentiable for some)
 inline Eigen::Vector3d sq_F0_gradient(const Superquadric_parameters& p, const Eigen::Vector3d& x)
 {
   const double A1 = p.a * p.a1, A2 = p.a * p.a2, A3 = p.a * p.a3;
   const double X = x.x() / A1, Y = x.y() / A2, Z = x.z() / A3;
-  const double g = std::pow(std::abs(X), 2 / p.e2) + std::pow(std::abs(Y), 2 / p.e2);
+  const double m = (std::max)(std::abs(X), std::abs(Y));
   Eigen::Vector3d out(0, 0, 0);
-  if(g > 0) {
-    const double h = (2 / p.e1) * std::pow(g, p.e2 / p.e1 - 1);
-    if(X != 0)
-      out.x() = h * sq_spow(X, 2 / p.e2 - 1) / A1;
-    if(Y != 0)
-      out.y() = h * sq_spow(Y, 2 / p.e2 - 1) / A2;
+  if(m > 0) {
+    const double xs = X / m, ys = Y / m;
+    const double g = std::pow(std::abs(xs), 2 / p.e2) + std::pow(std::abs(ys), 2 / p.e2);
+    const double h = (2 / p.e1) * std::pow(m, 2 / p.e1 - 1) * std::pow(g, p.e2 / p.e1 - 1);
+    if(xs != 0)
+      out.x() = h * sq_spow(xs, 2 / p.e2 - 1) / A1;
+    if(ys != 0)
+      out.y() = h * sq_spow(ys, 2 / p.e2 - 1) / A2;
   }
   if(Z != 0)
     out.z() = (2 / p.e1) * sq_spow(Z, 2 / p.e1 - 1) / A3;
   return out;
+}
+
+// M g without the NaN of inf * 0: g scaled by its largest component first; where g overflowed,
+// its direction (+-1 for each infinite component, 0 for the others) mapped by M, times infinity
+inline Eigen::Vector3d sq_map_gradient(const Eigen::Matrix3d& M, const Eigen::Vector3d& g)
+{
+  const double s = g.cwiseAbs().maxCoeff();
+  if(!(s > 0))
+    return Eigen::Vector3d::Zero();
+  if(std::isfinite(s)) {
+    const Eigen::Vector3d r = M * (g / s);
+    return Eigen::Vector3d(r.x() == 0 ? 0.0 : s * r.x(), r.y() == 0 ? 0.0 : s * r.y(), r.z() == 0 ? 0.0 : s * r.z());
+  }
+  Eigen::Vector3d d;
+  for(int k = 0; k < 3; ++k)
+    d[k] = std::isinf(g[k]) ? (g[k] > 0 ? 1.0 : -1.0) : 0.0;
+  const Eigen::Vector3d r = M * d;
+  const double inf = std::numeric_limits<double>::infinity();
+  return Eigen::Vector3d(r.x() == 0 ? 0.0 : (r.x() > 0 ? inf : -inf), r.y() == 0 ? 0.0 : (r.y() > 0 ? inf : -inf),
+                         r.z() == 0 ? 0.0 : (r.z() > 0 ? inf : -inf));
 }
 
 // the parameters (u, v) of the point of the undeformed superellipsoid on the ray from its centre
@@ -228,11 +305,6 @@ inline void check_superquadric_parameters(Superquadric_parameters& p, const char
     q /= n;
 }
 
-inline Eigen::Matrix3d sq_rotation_matrix(const Superquadric_parameters& p)
-{
-  return Eigen::Quaterniond(p.rotation[0], p.rotation[1], p.rotation[2], p.rotation[3]).toRotationMatrix();
-}
-
 } // namespace internal
 /// \endcond
 
@@ -245,19 +317,21 @@ inline Eigen::Matrix3d sq_rotation_matrix(const Superquadric_parameters& p)
   `u` in `[-pi, pi)` and the latitude `v` in `[-pi/2, pi/2]`, the model-frame surface is
   - the superellipsoid `e(u, v) = a (a1 C_v^e1 C_u^e2, a2 C_v^e1 S_u^e2, a3 S_v^e1)`;
   - tapered along z: `x' = (t1 z / (a a3) + 1) x`, `y' = (t2 z / (a a3) + 1) y`, `z' = z`;
-  - bent along z in the x-z plane: `x'' = x' + b z^2 / (a a3)`, `y'' = y'`, `z'' = z` (a
+  - bent along z in the x-z plane: `x_b = x' + b z^2 / (a a3)`, `y_b = y'`, `z_b = z` (a
     parabolic bend: the ends `z = +-a a3` of the axis move by `b a a3` along x; it shifts every
     slice `z = const` along x, so it keeps the volume);
 
-  and the surface is `s(u, v) = c + R (x'', y'', z'')`. With `e1 = e2 = 1` and no deformation it is
+  and the surface is `s(u, v) = c + R (x_b, y_b, z_b)`. With `e1 = e2 = 1` and no deformation it is
   the ellipsoid with semi-axes `a a1, a a2, a a3` (a quadric); `e -> 0` makes it square (a box
-  when both are small, a cylinder for a small `e1` and `e2 = 1`), `e = 2` makes it a bevelled
-  octahedron, and `e > 2` pinches it (its normal is undefined on the cusps).
+  when both are small, a cylinder for a small `e1` and `e2 = 1`), `e1 = e2 = 2` makes it the
+  octahedron `|x| / (a a1) + |y| / (a a2) + |z| / (a a3) = 1` (flat faces, sharp edges), and `e > 2`
+  pinches it (its normal is undefined on the cusps).
 
   The inside-outside function is `F(x) = ((X / (a a1))^(2/e2) + (Y / (a a2))^(2/e2))^(e2/e1) + (Z / (a a3))^(2/e1)`
   with `(X, Y, Z)` the point in the undeformed model frame: `R^T (x - c)` with the bending and
-  the tapering inverted exactly (both are invertible for `|t| < 1`). `F < 1` inside, `F = 1` on
-  and `F > 1` outside the deformed surface.
+  the tapering inverted exactly (both are invertible for `|t| < 1` where `|z| < a a3 / |t|`; beyond
+  that apex of a tapering, outside the surface, the tapering factor `1 + t z / (a a3)` is held at
+  `1e-12`). `F < 1` inside, `F = 1` on and `F > 1` outside the deformed surface.
 
   \tparam GeomTraits a model of `Kernel`.
 
@@ -295,22 +369,20 @@ public:
   /// The direction of the model's axis `i` (0: x, 1: y, 2: z) in world coordinates: column `i` of `R`.
   Vector_3 axis(int i) const { return Vector_3(R_(0, i), R_(1, i), R_(2, i)); }
   /// The semi-axis `a a_{i+1}` along the model's axis `i` (0, 1, 2).
-  double semi_axis(int i) const { return p_.a * (i == 0 ? p_.a1 : (i == 1 ? p_.a2 : p_.a3)); }
+  double semi_axis(int i) const { return internal::sq_semi_axis(p_, i); }
   /// Whether it is an ellipsoid (a quadric): `e1 = e2 = 1`, no tapering, no bending.
   bool is_ellipsoid() const { return p_.e1 == 1 && p_.e2 == 1 && p_.t1 == 0 && p_.t2 == 0 && p_.b == 0; }
 
-  /// The point `(x'', y'', z'')` at `(u, v)` in the model frame (deformed, before the pose).
+  /// The point `(x_b, y_b, z_b)` at `(u, v)` in the model frame (deformed, before the pose).
   Point_3 model_point(double u, double v) const
   {
-    const Eigen::Vector3d x = model(u, v);
-    return Point_3(x.x(), x.y(), x.z());
+    return internal::from_eigen<Point_3>(model(u, v));
   }
 
   /// The point `s(u, v)` (`u` is periodic, `v` is clamped to `[-pi/2, pi/2]`).
   Point_3 point(double u, double v) const
   {
-    const Eigen::Vector3d x = world(model(u, v));
-    return Point_3(x.x(), x.y(), x.z());
+    return internal::from_eigen<Point_3>(world(model(u, v)));
   }
 
   /*!
@@ -320,23 +392,20 @@ public:
   */
   Vector_3 normal(double u, double v) const
   {
-    double cu, su, cv, sv;
-    trig(u, v, cu, su, cv, sv);
-    const Eigen::Vector3d x0 = internal::sq_undeformed(p_, cu, su, cv, sv);
-    const Eigen::Vector3d n0 = internal::sq_undeformed_normal(p_, cu, su, cv, sv);
+    const internal::Sq_trig t = internal::sq_trig(u, v);
+    const Eigen::Vector3d x0 = internal::sq_undeformed(p_, t.cu, t.su, t.cv, t.sv);
+    const Eigen::Vector3d n0 = internal::sq_undeformed_normal(p_, t.cu, t.su, t.cv, t.sv);
     Eigen::Vector3d n = R_ * internal::sq_deformation_jacobian(p_, x0).transpose().inverse() * n0;
     const double l = n.norm();
     if(!(l > 0) || !std::isfinite(l))
       return CGAL::NULL_VECTOR;
-    n /= l;
-    return Vector_3(n.x(), n.y(), n.z());
+    return internal::from_eigen<Vector_3>(n / l);
   }
 
   /// `p` in the undeformed model frame: `R^T (p - c)` with the bending and the tapering inverted.
   Point_3 to_model_frame(const Point_3& p) const
   {
-    const Eigen::Vector3d x = internal::sq_undeform(p_, local(p));
-    return Point_3(x.x(), x.y(), x.z());
+    return internal::from_eigen<Point_3>(internal::sq_undeform(p_, local(p)));
   }
 
   /// The inside-outside function `F(p)`: `< 1` inside, `1` on the surface, `> 1` outside.
@@ -347,15 +416,18 @@ public:
 
   /*!
     The gradient of `F` at `p` (world coordinates): the gradient of `F` in the undeformed frame
-    mapped by `R J^-T`, `J` the Jacobian of the deformations. On the model's z axis, where `F`
-    is not differentiable for some squareness, the x and y components are 0.
+    mapped by `R U^T`, `U` the Jacobian of the inverse deformations (`J^-1`, `J` the Jacobian of the
+    deformations; beyond the apex of a tapering, the Jacobian of the clamped inverse, so that it
+    is the gradient of `inside_outside_function()` everywhere). On the model's z axis, where `F`
+    is not differentiable for some squareness, the components across the axis are 0. It is finite
+    wherever `F` is (near the axis too); where the powers overflow (far outside, for a small
+    squareness) its components are infinite, never NaN.
   */
   Vector_3 inside_outside_gradient(const Point_3& p) const
   {
-    const Eigen::Vector3d x0 = internal::sq_undeform(p_, local(p));
-    const Eigen::Vector3d g =
-      R_ * internal::sq_deformation_jacobian(p_, x0).transpose().inverse() * internal::sq_F0_gradient(p_, x0);
-    return Vector_3(g.x(), g.y(), g.z());
+    const Eigen::Vector3d X = local(p), x0 = internal::sq_undeform(p_, X);
+    const Eigen::Matrix3d M = R_ * internal::sq_undeform_jacobian(p_, X).transpose();
+    return internal::from_eigen<Vector_3>(internal::sq_map_gradient(M, internal::sq_F0_gradient(p_, x0)));
   }
 
   /*!
@@ -372,9 +444,9 @@ public:
   }
 
   /// The domain of `u`, `[-pi, pi]` (periodic).
-  std::pair<double, double> domain_u() const { return {-internal::sq_pi, internal::sq_pi}; }
+  std::pair<double, double> domain_u() const { return {-CGAL_PI, CGAL_PI}; }
   /// The domain of `v`, `[-pi/2, pi/2]` (the poles at its ends).
-  std::pair<double, double> domain_v() const { return {-internal::sq_pi / 2, internal::sq_pi / 2}; }
+  std::pair<double, double> domain_v() const { return {-CGAL_PI / 2, CGAL_PI / 2}; }
   /// `true`: the surface closes along `u`.
   bool is_periodic_u() const { return true; }
   /// `false`: `v` runs from pole to pole.
@@ -383,7 +455,7 @@ public:
   /*!
     Tessellates the surface into `tm` (cleared first) with `tessellate_parametric_surface()`: a
     closed mesh (the poles collapse to one vertex each). Returns the number of faces.
-    \throws std::invalid_argument if a resolution is 0.
+    \throws std::invalid_argument as `tessellate_parametric_surface()`: if a resolution is too low for a closed mesh (below 3 around, below 2 between the poles).
   */
   template <class TriangleMesh>
   std::size_t tessellate(TriangleMesh& tm, std::size_t resolution_u = 64, std::size_t resolution_v = 32) const
@@ -392,19 +464,10 @@ public:
   }
 
 private:
-  static void trig(double u, double v, double& cu, double& su, double& cv, double& sv)
-  {
-    v = std::clamp(v, -internal::sq_pi / 2, internal::sq_pi / 2);
-    cu = internal::sq_snap(std::cos(u));
-    su = internal::sq_snap(std::sin(u));
-    cv = internal::sq_snap(std::cos(v));
-    sv = internal::sq_snap(std::sin(v));
-  }
   Eigen::Vector3d model(double u, double v) const
   {
-    double cu, su, cv, sv;
-    trig(u, v, cu, su, cv, sv);
-    return internal::sq_shape_point(p_, cu, su, cv, sv);
+    const internal::Sq_trig t = internal::sq_trig(u, v);
+    return internal::sq_shape_point(p_, t.cu, t.su, t.cv, t.sv);
   }
   Eigen::Vector3d world(const Eigen::Vector3d& x) const
   {
@@ -412,9 +475,7 @@ private:
   }
   Eigen::Vector3d local(const Point_3& p) const
   {
-    const Eigen::Vector3d x(CGAL::to_double(p.x()) - p_.center[0], CGAL::to_double(p.y()) - p_.center[1],
-                            CGAL::to_double(p.z()) - p_.center[2]);
-    return R_.transpose() * x;
+    return R_.transpose() * (internal::to_eigen(p) - Eigen::Vector3d(p_.center[0], p_.center[1], p_.center[2]));
   }
 
   Parameters p_;
@@ -450,12 +511,14 @@ struct Deformable_superquadric_parameters
   /// The weight of the spring of every local displacement to 0 (per node; it removes the drift
   /// of the displacements along the global degrees of freedom).
   double displacement_weight = 0.01;
-  /// The start time step `dt` of the implicit Euler steps, in units of each degree of freedom's
-  /// relaxation time (the damping is `D = diag(K + H) / dt`); it adapts during a run.
+  /// The start time step `dt` of the implicit Euler steps `(D + dt (K + H)) dq = dt (f_q - K q)`, in
+  /// units of each degree of freedom's relaxation time (the damping is `D = diag(K + H)`); it
+  /// adapts during a run (and restarts from this value at `set_superquadric()`).
   double time_step = 100;
   /// The smallest squareness `e1, e2` the dynamics reach (at least 0.05).
   double minimum_squareness = 0.1;
-  /// The largest squareness `e1, e2` the dynamics reach (at most 4).
+  /// The largest squareness `e1, e2` the dynamics reach (at most 4). The default 2 (the
+  /// octahedron) keeps the model convex; raise it (up to 4) to reach pinched shapes.
   double maximum_squareness = 2;
   /// The largest `|t1|, |t2|` the dynamics reach (below 1).
   double maximum_tapering = 0.9;
@@ -525,7 +588,11 @@ struct Deformable_superquadric_run
   `(D + dt (K + H)) dq = dt (f_q - K q)`, with `H = sum_j L_j^T n_j n_j^T L_j / N` the
   stiffness of the springs along the surface normal `n_j` (the closest-point springs pull along
   the normal; the step takes the normal component of each spring force, which is all of it at a
-  true closest point) and the damping `D = diag(K + H)` (each degree of freedom relaxes in unit time).
+  true closest point) and the damping `D = diag(K + H)` (each degree of freedom relaxes in unit time;
+  a floor of `1e-12` times the largest diagonal keeps the system definite). The system is solved
+  with the dimensionless global coordinates (the rotation, the aspect ratios, the squareness, the
+  tapering and the bending) multiplied by the size of the data (the diagonal of its bounding box),
+  so that every degree of freedom is a length and a fit does not depend on the scale of the data.
   The time step adapts: a step that does not lower the energy is retried with `dt / 4`, an accepted
   one lets the next be `2 dt` (so a run turns into Gauss-Newton steps near a fit). After every step
   the squareness, the tapering and the sizes are clamped to their ranges, and `a` takes the
@@ -582,7 +649,7 @@ public:
     nu_ = prm_.resolution_u;
     nv_ = prm_.resolution_v;
     d_.assign(number_of_nodes(), Eigen::Vector3d::Zero());
-    scale_ = std::cbrt(semi(p_, 0) * semi(p_, 1) * semi(p_, 2));
+    scale_ = std::cbrt(internal::sq_semi_axis(p_, 0) * internal::sq_semi_axis(p_, 1) * internal::sq_semi_axis(p_, 2));
     clamp(p_);
     dt_ = prm_.time_step;
     build_stiffness();
@@ -604,7 +671,7 @@ public:
       if(!internal::is_finite_point_3(p))
         internal::throw_invalid_argument("Deformable_superquadric_3::set_data", "point " + std::to_string(data.size()) +
                                                                                   " has a coordinate that is not finite");
-      data.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+      data.push_back(internal::to_eigen(p));
     }
     if(data.empty())
       internal::throw_invalid_argument("Deformable_superquadric_3::set_data", "there must be at least one point");
@@ -627,8 +694,7 @@ public:
   /// The closest model point of data point `j`.
   Point_3 closest_point(std::size_t j) const
   {
-    const Eigen::Vector3d x = to_world(p_, match_.at(j).x);
-    return Point_3(x.x(), x.y(), x.z());
+    return internal::from_eigen<Point_3>(to_world(p_, match_.at(j).x));
   }
   /// The parameters `(u, v)` of the closest model point of data point `j`.
   std::pair<double, double> closest_point_parameters(std::size_t j) const { return {match_.at(j).u, match_.at(j).v}; }
@@ -648,11 +714,13 @@ public:
   /// The global parameters.
   const Superquadric_parameters& global_parameters() const { return p_; }
   /// Replaces the global shape (its squareness and tapering clamped to the ranges of the
-  /// parameters), keeps the local displacements, and finds the closest points again.
+  /// parameters), keeps the local displacements, restarts the time step from `time_step`, and
+  /// finds the closest points again.
   void set_superquadric(const Superquadric& s)
   {
     p_ = s.parameters();
     clamp(p_);
+    dt_ = prm_.time_step;
     if(!data_.empty()) {
       update_matches(p_, d_, match_);
       energy_ = energy_of(d_, match_);
@@ -662,7 +730,7 @@ public:
   Eigen::Matrix<double, 15, 1> global_coordinates() const
   {
     Eigen::Matrix<double, 15, 1> q;
-    const Eigen::AngleAxisd aa(quaternion(p_));
+    const Eigen::AngleAxisd aa(internal::sq_quaternion(p_));
     const Eigen::Vector3d theta = aa.angle() * aa.axis();
     for(int k = 0; k < 3; ++k) {
       q[k] = p_.center[std::size_t(k)];
@@ -687,8 +755,7 @@ public:
   /// The local displacement of node `k` (model frame).
   Vector_3 displacement(std::size_t k) const
   {
-    const Eigen::Vector3d& x = d_.at(k);
-    return Vector_3(x.x(), x.y(), x.z());
+    return internal::from_eigen<Vector_3>(d_.at(k));
   }
   /// The energy `E` (data springs and local stiffness) at the current state.
   double energy() const { return energy_; }
@@ -704,13 +771,12 @@ public:
   /// The point `x(u, v) = c + R (s(u, v) + d(u, v))`.
   Point_3 point(double u, double v) const
   {
-    const Eigen::Vector3d x = to_world(p_, model_point(p_, d_, u, v));
-    return Point_3(x.x(), x.y(), x.z());
+    return internal::from_eigen<Point_3>(to_world(p_, model_point(p_, d_, u, v)));
   }
   /// The domain of `u`, `[-pi, pi]` (periodic).
-  std::pair<double, double> domain_u() const { return {-internal::sq_pi, internal::sq_pi}; }
+  std::pair<double, double> domain_u() const { return {-CGAL_PI, CGAL_PI}; }
   /// The domain of `v`, `[-pi/2, pi/2]`.
-  std::pair<double, double> domain_v() const { return {-internal::sq_pi / 2, internal::sq_pi / 2}; }
+  std::pair<double, double> domain_v() const { return {-CGAL_PI / 2, CGAL_PI / 2}; }
   /// `true`.
   bool is_periodic_u() const { return true; }
   /// `false`.
@@ -733,8 +799,7 @@ public:
   /// The Jacobian `dx/dq_g` (3 x 15, world coordinates) of the model point at `(u, v)`.
   Global_jacobian global_jacobian(double u, double v) const
   {
-    Trig t = trig(u, v);
-    return jacobian(p_, d_, u, v, t);
+    return jacobian(p_, d_, u, v, internal::sq_trig(u, v));
   }
 
   /*!
@@ -746,13 +811,12 @@ public:
   {
     const std::size_t n = 15 + (prm_.local_deformation ? 3 * number_of_nodes() : 0);
     Eigen::VectorXd f = Eigen::VectorXd::Zero(Eigen::Index(n));
-    const Eigen::Matrix3d R = rotation(p_);
+    const Eigen::Matrix3d R = internal::sq_rotation_matrix(p_);
     const double w = 1.0 / double((std::max)(data_.size(), std::size_t(1)));
     for(std::size_t j = 0; j < data_.size(); ++j) {
       const Match& m = match_[j];
       const Eigen::Vector3d fj = w * (data_[j] - to_world(p_, m.x));
-      Trig t = trig(m.u, m.v);
-      f.head<15>() += jacobian(p_, d_, m.u, m.v, t).transpose() * fj;
+      f.head<15>() += jacobian(p_, d_, m.u, m.v, internal::sq_trig(m.u, m.v)).transpose() * fj;
       if(prm_.local_deformation) {
         std::array<std::size_t, 4> nodes;
         std::array<double, 4> weights;
@@ -778,7 +842,15 @@ public:
     const std::size_t M = number_of_nodes();
     const std::size_t n = 15 + (local ? 3 * M : 0);
     const double w = 1.0 / double(data_.size());
-    const Eigen::Matrix3d R = rotation(p_);
+    const Eigen::Matrix3d R = internal::sq_rotation_matrix(p_);
+    // The system is solved for the global degrees of freedom in units of length, q_k unit_k:
+    // the centre and the size a are lengths (unit 1), the rotation, the aspect ratios, the
+    // squareness, the tapering and the bending are dimensionless (unit scale_, the size of the
+    // data). Then every entry of H is dimensionless, and the floor of the diagonal below does not
+    // depend on the scale of the data (the local displacements are lengths already).
+    Eigen::Matrix<double, 15, 1> unit = Eigen::Matrix<double, 15, 1>::Constant(scale_);
+    unit.head<3>().setOnes();
+    unit[6] = 1;
 
     // the linearized system: H = sum J^T J / N (J = n^T L), g = f_q along the normals - K q
     Eigen::Matrix<double, 15, 15> Hgg = Eigen::Matrix<double, 15, 15>::Zero();
@@ -793,8 +865,9 @@ public:
       const Match& m = match_[j];
       const Eigen::Vector3d nw = R * m.n;
       const double r = nw.dot(data_[j] - to_world(p_, m.x));
-      Trig t = trig(m.u, m.v);
-      const Eigen::Matrix<double, 15, 1> Jg = jacobian(p_, d_, m.u, m.v, t).transpose() * nw;
+      // in units of length: the columns of the dimensionless degrees of freedom divided by scale_
+      const Eigen::Matrix<double, 15, 1> Jg =
+        unit.cwiseInverse().cwiseProduct(jacobian(p_, d_, m.u, m.v, internal::sq_trig(m.u, m.v)).transpose() * nw);
       Hgg += w * Jg * Jg.transpose();
       g.head<15>() += w * r * Jg;
       if(local) {
@@ -899,6 +972,7 @@ public:
       } else {
         dq = Agg.ldlt().solve(g.head<15>());
       }
+      dq.head<15>() = dq.head<15>().cwiseQuotient(unit); // back to the units of the coordinates
       if(!dq.allFinite()) {
         dt_ /= 4;
         continue;
@@ -985,32 +1059,15 @@ private:
     Eigen::Vector3d n = Eigen::Vector3d::UnitZ(); // model frame, unit
     double d2 = 0;
   };
-  struct Trig
-  {
-    double cu, su, cv, sv;
-  };
-
-  static double semi(const Superquadric_parameters& p, int i) { return p.a * (i == 0 ? p.a1 : (i == 1 ? p.a2 : p.a3)); }
-  static Eigen::Quaterniond quaternion(const Superquadric_parameters& p)
-  {
-    return Eigen::Quaterniond(p.rotation[0], p.rotation[1], p.rotation[2], p.rotation[3]);
-  }
-  static Eigen::Matrix3d rotation(const Superquadric_parameters& p) { return quaternion(p).toRotationMatrix(); }
   static Eigen::Vector3d to_world(const Superquadric_parameters& p, const Eigen::Vector3d& x)
   {
-    return rotation(p) * x + Eigen::Vector3d(p.center[0], p.center[1], p.center[2]);
-  }
-  static Trig trig(double u, double v)
-  {
-    v = std::clamp(v, -internal::sq_pi / 2, internal::sq_pi / 2);
-    return Trig{internal::sq_snap(std::cos(u)), internal::sq_snap(std::sin(u)), internal::sq_snap(std::cos(v)),
-                internal::sq_snap(std::sin(v))};
+    return internal::sq_rotation_matrix(p) * x + Eigen::Vector3d(p.center[0], p.center[1], p.center[2]);
   }
 
   // the four nodes around (u, v) and their bilinear weights
   void cell(double u, double v, std::array<std::size_t, 4>& nodes, std::array<double, 4>& weights) const
   {
-    double s = (u + internal::sq_pi) / (2 * internal::sq_pi) * double(nu_);
+    double s = (u + CGAL_PI) / (2 * CGAL_PI) * double(nu_);
     s -= double(nu_) * std::floor(s / double(nu_));
     double fi = std::floor(s);
     double fu = s - fi;
@@ -1020,7 +1077,7 @@ private:
       fu = 0;
     }
     const std::size_t i1 = (i0 + 1) % nu_;
-    const double t = std::clamp((v + internal::sq_pi / 2) / internal::sq_pi * double(nv_), 0.0, double(nv_));
+    const double t = std::clamp((v + CGAL_PI / 2) / CGAL_PI * double(nv_), 0.0, double(nv_));
     std::size_t j0 = (std::min)(std::size_t(std::floor(t)), nv_ - 1);
     const double fv = t - double(j0);
     nodes = {{node(i0, j0), node(i1, j0), node(i1, j0 + 1), node(i0, j0 + 1)}};
@@ -1042,14 +1099,14 @@ private:
   // s(u, v) + d(u, v), model frame
   Eigen::Vector3d model_point(const Superquadric_parameters& p, const std::vector<Eigen::Vector3d>& d, double u, double v) const
   {
-    const Trig t = trig(u, v);
+    const internal::Sq_trig t = internal::sq_trig(u, v);
     return internal::sq_shape_point(p, t.cu, t.su, t.cv, t.sv) + displacement_at(d, u, v);
   }
 
   Global_jacobian jacobian(const Superquadric_parameters& p, const std::vector<Eigen::Vector3d>& d, double u, double v,
-                           const Trig& t) const
+                           const internal::Sq_trig& t) const
   {
-    const Eigen::Matrix3d R = rotation(p);
+    const Eigen::Matrix3d R = internal::sq_rotation_matrix(p);
     const Eigen::Vector3d xm = internal::sq_shape_point(p, t.cu, t.su, t.cv, t.sv) + displacement_at(d, u, v);
     const Eigen::Vector3d xr = R * xm;
     Global_jacobian L;
@@ -1060,7 +1117,8 @@ private:
     for(int k = 0; k < 9; ++k) {
       double& value = internal::sq_shape_parameter(q, k);
       const double v0 = value;
-      const double h = 1e-6 * (k < 4 ? (std::max)(std::abs(v0), 1e-3) : 1.0);
+      // relative to the size a (a length), to the aspect ratios (at least 1e-3), absolute for the rest
+      const double h = 1e-6 * (k == 0 ? v0 : (k < 4 ? (std::max)(std::abs(v0), 1e-3) : 1.0));
       value = v0 + h;
       const Eigen::Vector3d xp = internal::sq_shape_point(q, t.cu, t.su, t.cv, t.sv);
       value = v0 - h;
@@ -1074,9 +1132,9 @@ private:
   // the closest point of every data point on the model (p, d)
   void update_matches(const Superquadric_parameters& p, const std::vector<Eigen::Vector3d>& d, std::vector<Match>& match) const
   {
-    const Eigen::Matrix3d Rt = rotation(p).transpose();
+    const Eigen::Matrix3d Rt = internal::sq_rotation_matrix(p).transpose();
     const Eigen::Vector3d c(p.center[0], p.center[1], p.center[2]);
-    const double vmax = internal::sq_pi / 2;
+    const double vmax = CGAL_PI / 2;
     for(std::size_t j = 0; j < data_.size(); ++j) {
       const Eigen::Vector3d q = Rt * (data_[j] - c);
       Match& m = match[j];
@@ -1134,14 +1192,14 @@ private:
         if(!moved || scale * delta.norm() < 1e-12)
           break;
       }
-      u -= 2 * internal::sq_pi * std::floor((u + internal::sq_pi) / (2 * internal::sq_pi));
+      u -= 2 * CGAL_PI * std::floor((u + CGAL_PI) / (2 * CGAL_PI));
       derivatives(u, v);
       Eigen::Vector3d n = xu.cross(xv);
       const double ln = n.norm();
       if(ln > 1e-12 * xu.norm() * xv.norm() && ln > 0 && std::isfinite(ln)) {
         n /= ln;
       } else { // a pole: the normal of the global shape
-        const Trig t = trig(u, v);
+        const internal::Sq_trig t = internal::sq_trig(u, v);
         const Eigen::Vector3d x0 = internal::sq_undeformed(p, t.cu, t.su, t.cv, t.sv);
         n = internal::sq_deformation_jacobian(p, x0).transpose().inverse() *
             internal::sq_undeformed_normal(p, t.cu, t.su, t.cv, t.sv);
@@ -1189,7 +1247,7 @@ private:
     p.t1 = std::clamp(p.t1, -prm_.maximum_tapering, prm_.maximum_tapering);
     p.t2 = std::clamp(p.t2, -prm_.maximum_tapering, prm_.maximum_tapering);
     const double floor_size = 1e-6 * scale_;
-    double A[3] = {semi(p, 0), semi(p, 1), semi(p, 2)};
+    double A[3] = {internal::sq_semi_axis(p, 0), internal::sq_semi_axis(p, 1), internal::sq_semi_axis(p, 2)};
     for(double& x : A)
       if(!(x > floor_size))
         x = floor_size;
@@ -1206,7 +1264,7 @@ private:
     const Eigen::Vector3d theta(dq[3], dq[4], dq[5]);
     const double angle = theta.norm();
     if(angle > 0) {
-      Eigen::Quaterniond q = Eigen::Quaterniond(Eigen::AngleAxisd(angle, theta / angle)) * quaternion(p);
+      Eigen::Quaterniond q = Eigen::Quaterniond(Eigen::AngleAxisd(angle, theta / angle)) * internal::sq_quaternion(p);
       q.normalize();
       p.rotation = {{q.w(), q.x(), q.y(), q.z()}};
     }
@@ -1276,28 +1334,20 @@ private:
 /*!
   \ingroup PkgDeformableSurfaceParametric
 
-  The parameters of `fit_deformable_superquadric()`.
+  The parameters of `fit_deformable_superquadric()`: those of the model it runs (a
+  `Deformable_superquadric_parameters`, all of them: the grid, the weights, the time step, the
+  ranges of the squareness and the tapering, the tolerance, ...) and the number of steps.
+
+  Two fields mean something more for the fit: `local_deformation` asks for a second stage in
+  which the local displacements move too (the first stage always fits the global shape alone),
+  and `convergence_tolerance` ends each stage. The squareness `e1, e2` of the fit stays in
+  `[minimum_squareness, maximum_squareness]`, `[0.1, 2]` by default: convex shapes, from a near
+  box to the octahedron; raise `maximum_squareness` (up to 4) to fit pinched shapes.
 */
-struct Superquadric_fit_parameters
+struct Superquadric_fit_parameters : Deformable_superquadric_parameters
 {
   /// The most steps of each stage (global, then global and local).
   std::size_t number_of_iterations = 100;
-  /// Whether a second stage lets the local displacements move too.
-  bool local_deformation = false;
-  /// Whether the tapering is fitted.
-  bool tapering = true;
-  /// Whether the bending is fitted.
-  bool bending = true;
-  /// The grid of local displacements (see `Deformable_superquadric_parameters`).
-  std::size_t resolution_u = 32;
-  /// The grid of local displacements along the latitude.
-  std::size_t resolution_v = 16;
-  /// The membrane weight of the local displacements.
-  double membrane_weight = 0.1;
-  /// The thin-plate weight of the local displacements.
-  double thin_plate_weight = 0.1;
-  /// A stage stops when a step lowers the energy by less than this fraction of it.
-  double convergence_tolerance = 1e-5;
 };
 
 /*!
@@ -1332,7 +1382,8 @@ struct Superquadric_fit
   \tparam PointRange a range of `Point_3` of a `Kernel`.
 
   \throws std::invalid_argument with fewer than 10 points, a point that is not finite, points all on a
-  plane or on a line, or a parameter out of range.
+  plane or on a line (their extent across the plane, or across the line, at most `1e-9` times
+  their largest extent along the principal axes), or a parameter out of range.
 */
 template <class PointRange>
 Superquadric_fit<typename CGAL::Kernel_traits<std::decay_t<decltype(*std::begin(std::declval<const PointRange&>()))> >::Kernel>
@@ -1358,7 +1409,7 @@ fit_deformable_superquadric(const PointRange& points, const Superquadric_fit_par
   std::vector<Eigen::Vector3d> x(pts.size());
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for(std::size_t i = 0; i < pts.size(); ++i) {
-    x[i] = Eigen::Vector3d(CGAL::to_double(pts[i].x()), CGAL::to_double(pts[i].y()), CGAL::to_double(pts[i].z()));
+    x[i] = internal::to_eigen(pts[i]);
     centroid += x[i];
   }
   centroid /= double(pts.size());
@@ -1367,23 +1418,34 @@ fit_deformable_superquadric(const PointRange& points, const Superquadric_fit_par
     C += (y - centroid) * (y - centroid).transpose();
   C /= double(pts.size());
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(C);
-  const Eigen::Vector3d lambda = eigen.eigenvalues(); // increasing
-  if(!(lambda[2] > 0) || lambda[1] <= 1e-12 * lambda[2])
-    internal::throw_invalid_argument(where, "the points are all on a line (or all equal)");
-  if(lambda[0] <= 1e-12 * lambda[2])
-    internal::throw_invalid_argument(where, "the points are all on a plane");
-  Eigen::Matrix3d axes = eigen.eigenvectors();
+  Eigen::Matrix3d axes = eigen.eigenvectors(); // by increasing variance
   if(axes.determinant() < 0)
     axes.col(0) = -axes.col(0);
+  // the extents along the principal axes (the variances cannot tell a relative thickness below
+  // about 1e-8 from 0: their rounding is about 1e-16 times the largest)
+  Eigen::Vector3d extent;
+  for(int k = 0; k < 3; ++k) {
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for(const auto& y : x) {
+      const double l = axes.col(k).dot(y - centroid);
+      lo = (std::min)(lo, l);
+      hi = (std::max)(hi, l);
+    }
+    extent[k] = hi - lo;
+  }
+  std::array<double, 3> sorted = {{extent[0], extent[1], extent[2]}};
+  std::sort(sorted.begin(), sorted.end());
+  const double relative_flatness = 1e-9, largest = sorted[2];
+  if(!(largest > 0) || sorted[1] <= relative_flatness * largest)
+    internal::throw_invalid_argument(where, "the points are all on a line (or all equal): their extent across it is at most "
+                                            "1e-9 times their extent along it");
+  if(sorted[0] <= relative_flatness * largest)
+    internal::throw_invalid_argument(where, "the points are all on a plane: their extent across it is at most 1e-9 times "
+                                            "their extent along it");
 
-  Deformable_superquadric_parameters dp;
-  dp.resolution_u = parameters.resolution_u;
-  dp.resolution_v = parameters.resolution_v;
-  dp.tapering = parameters.tapering;
-  dp.bending = parameters.bending;
-  dp.membrane_weight = parameters.membrane_weight;
-  dp.thin_plate_weight = parameters.thin_plate_weight;
-  dp.convergence_tolerance = parameters.convergence_tolerance;
+  // the model: the first stage fits the global shape alone
+  Deformable_superquadric_parameters dp = parameters;
+  dp.local_deformation = false;
 
   // the three starts: principal axis k as the model's z axis
   std::vector<Model> starts;
@@ -1402,9 +1464,7 @@ fit_deformable_superquadric(const PointRange& points, const Superquadric_fit_par
     }
     const Eigen::Vector3d half = (hi - lo) / 2, mid = centroid + frame * ((hi + lo) / 2);
     Superquadric_parameters sp;
-    sp.a = std::cbrt(half[0] * half[1] * half[2]);
-    if(!(sp.a > 0))
-      internal::throw_invalid_argument(where, "the points are all on a plane");
+    sp.a = std::cbrt(half[0] * half[1] * half[2]); // > 0: no extent is 0 (checked above)
     sp.a1 = half[0] / sp.a;
     sp.a2 = half[1] / sp.a;
     sp.a3 = half[2] / sp.a;

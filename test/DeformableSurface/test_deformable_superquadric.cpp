@@ -404,9 +404,22 @@ TEST_CASE("fit_deformable_superquadric and Superquadric_3: bad input", "[deforma
     plane.emplace_back(std::cos(i), std::sin(2 * i), 0.5 * std::cos(i) - std::sin(2 * i));
     line.emplace_back(i, 2 * i, -i);
   }
-  CHECK(message([&] { DS::fit_deformable_superquadric(plane); }) == "fit_deformable_superquadric: the points are all on a plane");
+  CHECK(message([&] { DS::fit_deformable_superquadric(plane); }) ==
+        "fit_deformable_superquadric: the points are all on a plane: their extent across it is at most 1e-9 times their "
+        "extent along it");
   CHECK(message([&] { DS::fit_deformable_superquadric(line); }) ==
-        "fit_deformable_superquadric: the points are all on a line (or all equal)");
+        "fit_deformable_superquadric: the points are all on a line (or all equal): their extent across it is at most 1e-9 "
+        "times their extent along it");
+  // a slab 1e-10 thick and 1 wide is a plane; 1e-7 thick, it is a (thin) volume
+  std::vector<Point> slab = sample(unit, 200);
+  for(Point& q : slab)
+    q = Point(q.x(), q.y(), 1e-10 * q.z());
+  CHECK(message([&] { DS::fit_deformable_superquadric(slab); }).find("all on a plane") != std::string::npos);
+  for(Point& q : slab)
+    q = Point(q.x(), q.y(), 1e3 * q.z());
+  DS::Superquadric_fit_parameters quick;
+  quick.number_of_iterations = 5;
+  CHECK(message([&] { DS::fit_deformable_superquadric(slab, quick); }) == "no exception");
   DS::Superquadric_fit_parameters none;
   none.number_of_iterations = 0;
   CHECK(message([&] { DS::fit_deformable_superquadric(sample(unit, 50), none); }) ==
@@ -437,4 +450,140 @@ TEST_CASE("fit_deformable_superquadric and Superquadric_3: bad input", "[deforma
   Model empty(unit);
   CHECK(message([&] { empty.step(); }) == "Deformable_superquadric_3::step: there is no data (call set_data())");
   CHECK(message([&] { empty.set_data(bad); }) == "Deformable_superquadric_3::set_data: point 3 has a coordinate that is not finite");
+}
+
+namespace {
+// the fit of 800 points of a posed, tapered and bent superquadric, all coordinates times `scale`
+DS::Superquadric_fit<K> scaled_fit(double scale)
+{
+  DS::Superquadric_parameters p;
+  p.a1 = 1.5;
+  p.a2 = 1;
+  p.a3 = 0.6;
+  p.e1 = 0.3;
+  p.e2 = 0.6;
+  p.t1 = 0.2;
+  p.b = 0.1;
+  p.center = {{0.3, -0.2, 0.1}};
+  p.rotation = quaternion(0.6, Eigen::Vector3d(1, -2, 0.5));
+  std::vector<Point> points;
+  for(const Point& q : sample(SQ(p), 800, 1))
+    points.emplace_back(scale * q.x(), scale * q.y(), scale * q.z());
+  return DS::fit_deformable_superquadric(points);
+}
+} // namespace
+
+TEST_CASE("fit_deformable_superquadric: the fit does not depend on the scale of the data", "[deformable_superquadric]")
+{
+  const DS::Superquadric_fit<K> unit = scaled_fit(1);
+  const auto& p1 = unit.superquadric.parameters();
+  INFO("scale 1: e1 " << p1.e1 << " e2 " << p1.e2 << " t " << p1.t1 << ' ' << p1.t2 << " b " << p1.b << " rms "
+                      << unit.rms_distance << " steps " << unit.iterations);
+  CHECK(unit.converged);
+  CHECK(p1.e1 == Approx(0.3).epsilon(0.05));
+  CHECK(p1.e2 == Approx(0.6).epsilon(0.05));
+  for(double scale : {1e-6, 1e6}) {
+    const DS::Superquadric_fit<K> fit = scaled_fit(scale);
+    const auto& p = fit.superquadric.parameters();
+    INFO("scale " << scale << ": e1 " << p.e1 << " e2 " << p.e2 << " t " << p.t1 << ' ' << p.t2 << " b " << p.b
+                  << " rms / scale " << fit.rms_distance / scale << " steps " << fit.iterations);
+    CHECK(fit.converged);
+    CHECK(p.e1 == Approx(p1.e1).epsilon(0.01));
+    CHECK(p.e2 == Approx(p1.e2).epsilon(0.01));
+    // the tapering and the bending: 1% of the largest of them (one of the tapers may be near 0)
+    const double tol = 0.01 * (std::max)({std::abs(p1.t1), std::abs(p1.t2), std::abs(p1.b)});
+    CHECK(p.t1 == Approx(p1.t1).margin(tol));
+    CHECK(p.t2 == Approx(p1.t2).margin(tol));
+    CHECK(p.b == Approx(p1.b).margin(tol));
+    CHECK(fit.superquadric.semi_axis(2) / scale == Approx(unit.superquadric.semi_axis(2)).epsilon(0.01));
+    CHECK(fit.rms_distance / scale < 1.5 * unit.rms_distance + 1e-9);
+    CHECK(fit.rms_distance / scale > unit.rms_distance / 1.5 - 1e-9);
+  }
+}
+
+TEST_CASE("Superquadric_3: the gradient is finite near the axis and beyond the apex of a tapering",
+          "[deformable_superquadric]")
+{
+  // near the axis: (|X|^(2/e2) + |Y|^(2/e2)) underflows, its power e2/e1 - 1 overflows
+  DS::Superquadric_parameters p;
+  p.e1 = 2;
+  p.e2 = 0.05;
+  const SQ s(p);
+  const Vector g = s.inside_outside_gradient(Point(1e-8, 5e-9, 0));
+  INFO("gradient " << g);
+  REQUIRE(std::isfinite(g.x()));
+  REQUIRE(std::isfinite(g.y()));
+  REQUIRE(std::isfinite(g.z()));
+  // F = (|x|^40 + |y|^40)^(1/40) + z = |x| (1 + 2^-40)^(1/40) here: dF/dx = 1, dF/dy ~ 0
+  CHECK(g.x() == Approx(1).epsilon(1e-9));
+  CHECK(std::abs(g.y()) < 1e-9);
+  CHECK(g.z() == 0);
+  // every squareness, points near the axis and far from it: F and its gradient finite
+  std::size_t bad = 0, tried = 0;
+  for(double e1 : {0.05, 0.1, 0.5, 1.0, 2.0, 4.0})
+    for(double e2 : {0.05, 0.1, 0.5, 1.0, 2.0, 4.0}) {
+      DS::Superquadric_parameters q;
+      q.e1 = e1;
+      q.e2 = e2;
+      const SQ t(q);
+      for(double x : {1e-300, 1e-200, 1e-20, 1e-8, 0.3, 1.0, 3.0})
+        for(double z : {0.0, 1e-300, 1e-12, 0.5, 1.0, 3.0}) {
+          ++tried;
+          const Vector gq = t.inside_outside_gradient(Point(x, 0.5 * x, z));
+          const double F = t.inside_outside_function(Point(x, 0.5 * x, z));
+          if(!(std::isfinite(F) && std::isfinite(gq.x()) && std::isfinite(gq.y()) && std::isfinite(gq.z())))
+            ++bad;
+        }
+    }
+  CHECK(tried == 36 * 42);
+  CHECK(bad == 0);
+  // beyond the apex of a tapering (1 + t1 z / A3 <= 0), where the inverse tapering is clamped:
+  // the gradient is the one of the clamped F (central differences)
+  DS::Superquadric_parameters tp;
+  tp.t1 = 0.9;
+  tp.t2 = -0.5;
+  tp.b = 0.3;
+  const SQ tapered(tp);
+  for(const Point& q : {Point(0.3, 0.2, -1.2), Point(-0.4, 0.1, -1.5), Point(0.2, -0.3, 0.7)}) {
+    const Vector gq = tapered.inside_outside_gradient(q);
+    INFO("at " << q << ": gradient " << gq);
+    REQUIRE((std::isfinite(gq.x()) && std::isfinite(gq.y()) && std::isfinite(gq.z())));
+    for(int k = 0; k < 3; ++k) {
+      const double h = 1e-7;
+      const Vector e(k == 0 ? h : 0, k == 1 ? h : 0, k == 2 ? h : 0);
+      const double fd = (tapered.inside_outside_function(q + e) - tapered.inside_outside_function(q - e)) / (2 * h);
+      CHECK(gq[k] == Approx(fd).epsilon(1e-5).margin(1e-7 * length(gq)));
+    }
+  }
+}
+
+TEST_CASE("fit_deformable_superquadric: a raised maximum squareness fits a pinched shape", "[deformable_superquadric]")
+{
+  DS::Superquadric_parameters truth;
+  truth.a1 = 1.2;
+  truth.a2 = 0.9;
+  truth.a3 = 1 / (1.2 * 0.9);
+  truth.e1 = 2.5;
+  truth.e2 = 1;
+  truth.center = {{0.2, 0.1, -0.3}};
+  truth.rotation = quaternion(0.4, Eigen::Vector3d(0.2, 1, -0.3));
+  const std::vector<Point> points = sample(SQ(truth), 1500);
+  // the default range stops at 2
+  DS::Superquadric_fit_parameters prm;
+  prm.tapering = prm.bending = false;
+  const DS::Superquadric_fit<K> capped = DS::fit_deformable_superquadric(points, prm);
+  CHECK(capped.superquadric.parameters().e1 <= 2);
+  CHECK(capped.superquadric.parameters().e2 <= 2);
+  prm.maximum_squareness = 3.5;
+  const DS::Superquadric_fit<K> fit = DS::fit_deformable_superquadric(points, prm);
+  const auto& fp = fit.superquadric.parameters();
+  INFO("capped: e1 " << capped.superquadric.parameters().e1 << " rms " << capped.rms_distance << "; raised: e1 " << fp.e1
+                     << " e2 " << fp.e2 << " rms " << fit.rms_distance << " steps " << fit.iterations);
+  CHECK(fp.e1 > 2);
+  CHECK(fp.e1 == Approx(2.5).epsilon(0.02));
+  CHECK(fp.e2 == Approx(1).epsilon(0.02));
+  CHECK(fit.rms_distance < 0.5 * capped.rms_distance);
+  // the fit parameters are those of the model
+  CHECK(fit.model.parameters().maximum_squareness == 3.5);
+  CHECK_FALSE(fit.model.parameters().tapering);
 }
