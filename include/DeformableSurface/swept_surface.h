@@ -46,11 +46,16 @@ namespace Deformable_surface {
   comes back to itself, as the rotation-minimizing frame does on a closed planar spine; on a
   closed spine that is not planar it generally does not, and the tessellation then has a seam).
 
-  The frame is computed as in `Rubber_sweeper_deformation_3`: sampled at 2049 parameters
-  (double reflection from one sample to the next, each step re-orthonormalized), then one
-  double reflection from the sample below to the exact point and tangent at `t`. On a planar
-  spine the rotation-minimizing frame is exact (the reflections keep the plane's normal); on a
-  twisted spine the double reflection's error is of order `h^4` with `h = 1/2048` of the curve.
+  The rotation-minimizing frame is sampled at the 2049 parameters `t = k / 2048` by the double
+  reflection method, each step from one sample to the next re-orthonormalized (the same samples as
+  `Rubber_sweeper_deformation_3` makes); between the samples `F(t)` is one more double reflection
+  from the sample below to the spine's exact point `P(t)` and unit tangent `P'(t) / |P'(t)|`. (The
+  rubber sweeper instead takes `P` and `P'` between the samples from their cubic Hermite
+  interpolation and does not re-orthonormalize that last step, so the two agree at the samples and
+  differ elsewhere by the interpolation's error.) The Frenet frame is evaluated on the
+  spine itself where it is curved. On a planar spine the rotation-minimizing frame is exact (the
+  reflections keep the plane's normal); on a twisted spine the double reflection's error is of
+  order `h^4` with `h = 1/2048` of the curve.
 
   \tparam GeomTraits a model of `Kernel`.
   \tparam Trajectory a model of `SweepTrajectory` (for example `B_spline_trajectory_3`,
@@ -81,7 +86,11 @@ public:
     unit normal chosen from the coordinate axis least aligned with `P'(0)`; the other constructor
     sets it.
     \throws std::invalid_argument if the spine has a non-finite point or derivative or a vanishing
-    derivative at a sample, or has no length, or the profile's domain is empty or its ends are not finite.
+    derivative at one of the 2049 frame samples `t = k / 2048`, or has no length, or the profile's
+    domain is empty or its ends are not finite. Where `P'` vanishes between two samples it is not
+    detected: `F(t)` there keeps the unit tangent of the sample below (the last valid one), so the
+    surface stays finite and continuous where `P' / |P'|` is (as through a stationary point of a
+    spine that goes on in the same direction).
   */
   Swept_surface_3(const Trajectory& spine, const Profile& profile, Moving_frame frame = Moving_frame::ROTATION_MINIMIZING)
     : Swept_surface_3(spine, profile, nullptr, frame)
@@ -135,9 +144,10 @@ public:
 
   /*!
     Tessellates the surface into `tm` (cleared first) with `tessellate_parametric_surface()`:
-    `(resolution_u + 1) x (resolution_v + 1)` parameter points, closed along a periodic direction
-    and at a pole. Returns the number of faces.
-    \throws std::invalid_argument if a resolution is 0.
+    `(resolution_u + 1) x (resolution_v + 1)` parameter points, closed along a periodic direction,
+    at a pole and where the first and last rows coincide. Returns the number of faces.
+    \throws std::invalid_argument as `tessellate_parametric_surface()`: if a resolution is 0, below
+    3 along a closed direction or below 2 between two poles.
   */
   template <class TriangleMesh>
   std::size_t tessellate(TriangleMesh& tm, std::size_t resolution_u, std::size_t resolution_v) const
@@ -439,7 +449,8 @@ public:
     Tessellates the ellipsoid into `tm` (cleared first) with `tessellate_parametric_surface()`:
     `resolution_u` points around each parallel, `resolution_v - 1` parallels and the two poles (a
     closed genus-0 mesh). Returns the number of faces.
-    \throws std::invalid_argument if a resolution is 0.
+    \throws std::invalid_argument if `resolution_u < 3` (around the periodic `u`) or
+    `resolution_v < 2` (between the two poles).
   */
   template <class TriangleMesh>
   std::size_t tessellate(TriangleMesh& tm, std::size_t resolution_u, std::size_t resolution_v) const

@@ -7,6 +7,7 @@
 /// tessellation, and the NURBS constructions (surfaces of revolution, ruled surfaces).
 
 #include <DeformableSurface/internal/checks.h>
+#include <DeformableSurface/internal/moving_frame.h>
 #include <DeformableSurface/parametric_surface.h>
 
 #include <CGAL/number_type_config.h>
@@ -17,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -359,16 +361,20 @@ public:
   std::pair<double, double> domain_u() const { return bu_.domain(); }
   /// The parameter domain along `v`.
   std::pair<double, double> domain_v() const { return bv_.domain(); }
-  /// Whether the surface closes along `u` (a periodic basis).
+  /// Whether the basis along `u` is periodic (the surface closes smoothly). A clamped surface may
+  /// close too (a full revolution): its first and last rows coincide and the tessellation welds them.
   bool is_periodic_u() const { return bu_.is_periodic(); }
-  /// Whether the surface closes along `v` (a periodic basis).
+  /// Whether the basis along `v` is periodic (the surface closes smoothly). A clamped surface may
+  /// close too (a full revolution): its first and last rows coincide and the tessellation welds them.
   bool is_periodic_v() const { return bv_.is_periodic(); }
 
   /*!
     Tessellates the surface into `tm` (cleared first) with `tessellate_parametric_surface()`: a
     grid of `(resolution_u + 1) x (resolution_v + 1)` parameter points over the domain, closed along
-    a periodic direction and at a collapsed row (a pole). Returns the number of faces.
-    \throws std::invalid_argument if a resolution is 0.
+    a periodic direction, at a collapsed row (a pole) and where the first and last rows coincide (the
+    seam of a full revolution). Returns the number of faces.
+    \throws std::invalid_argument as `tessellate_parametric_surface()`: if a resolution is 0, below 3
+    along a closed direction or below 2 between two poles.
   */
   template <class TriangleMesh>
   std::size_t tessellate(TriangleMesh& tm, std::size_t resolution_u, std::size_t resolution_v) const
@@ -426,28 +432,50 @@ struct Homogeneous_curve
     return out;
   }
 
-  // Degree p -> p + 1 (p >= 1): split into Bezier pieces, elevate each, join them again (the
-  // interior knots keep multiplicity p + 1: exact, not minimal).
+  // Drops the basis functions that vanish identically (a knot repeated more than p + 1 times, at
+  // an end or inside) with their control points: the same curve, every knot at most p + 1 times.
+  void drop_null_functions()
+  {
+    const std::size_t d = std::size_t(p);
+    for(std::size_t i = 0; i + d + 1 < knots.size();)
+      if(knots[i] == knots[i + d + 1]) {
+        knots.erase(knots.begin() + std::ptrdiff_t(i));
+        control.erase(control.begin() + std::ptrdiff_t(i));
+      } else
+        ++i;
+  }
+
+  // Degree p -> p + 1 (p >= 1, every knot at most p + 1 times): split into Bezier pieces, elevate
+  // each, join them again. An interior knot of multiplicity p + 1 (the curve may jump there) ends a
+  // piece whose last point is not the next one's first: it keeps multiplicity p + 2 = q + 1; the
+  // others get multiplicity q (exact, not minimal).
   void elevate_degree()
   {
     const std::vector<double> inner = interior_knots();
     for(double u : inner)
       while(multiplicity(u) < std::size_t(p))
         insert_knot(u);
-    const std::size_t pieces = inner.size() + 1, q = std::size_t(p) + 1;
+    const std::size_t d = std::size_t(p), q = d + 1;
+    std::vector<std::size_t> mult;
+    for(double u : inner)
+      mult.push_back(multiplicity(u)); // d, or d + 1 where the pieces do not share an end point
     std::vector<Eigen::Vector4d> out;
-    out.push_back(control.front());
-    for(std::size_t s = 0; s < pieces; ++s) {
-      const Eigen::Vector4d* b = &control[s * std::size_t(p)];
+    std::size_t first = 0; // the first control point of the piece
+    for(std::size_t s = 0; s <= inner.size(); ++s) {
+      const Eigen::Vector4d* b = &control[first];
+      if(s == 0 || mult[s - 1] > d)
+        out.push_back(b[0]);
       for(std::size_t j = 1; j <= q; ++j) {
         const double a = double(j) / double(q);
-        out.push_back(j == q ? b[p] : Eigen::Vector4d(a * b[j - 1] + (1 - a) * b[j]));
+        out.push_back(j == q ? b[d] : Eigen::Vector4d(a * b[j - 1] + (1 - a) * b[j]));
       }
+      if(s < inner.size())
+        first += mult[s];
     }
     const double lo = knots.front(), hi = knots.back();
     knots.assign(q + 1, lo);
-    for(double u : inner)
-      knots.insert(knots.end(), q, u);
+    for(std::size_t s = 0; s < inner.size(); ++s)
+      knots.insert(knots.end(), mult[s] + 1, inner[s]);
     knots.insert(knots.end(), q + 1, hi);
     control = std::move(out);
     p = int(q);
@@ -625,18 +653,17 @@ public:
   static Point_3 to_point(const Eigen::Vector3d& x) { return Point_3(x.x(), x.y(), x.z()); }
   static Vector_3 to_vector(const Eigen::Vector3d& x) { return Vector_3(x.x(), x.y(), x.z()); }
 
-  // a right-handed orthonormal basis (e1, e2, n / |n|) of the plane orthogonal to n
+  // a right-handed orthonormal basis (e1, e2, n / |n|) of the plane orthogonal to n: the frame of
+  // internal::any_frame() (e1 from the coordinate axis least aligned with n), as a sweep's first normal
   static void plane_basis(const Vector_3& normal, const char* where, Eigen::Vector3d& e1, Eigen::Vector3d& e2)
   {
     const Eigen::Vector3d n = to_eigen(normal);
     if(!(n.allFinite() && n.norm() > 0))
       internal::throw_invalid_argument(where, "the normal must be a finite non-zero vector");
-    const Eigen::Vector3d u = n.normalized();
-    Eigen::Index k;
-    u.cwiseAbs().minCoeff(&k);
-    e1 = Eigen::Vector3d::Unit(k) - u[k] * u;
-    e1.normalize();
-    e2 = u.cross(e1);
+    const internal::Vec3 u = (1 / n.norm()) * internal::Vec3{n.x(), n.y(), n.z()};
+    const internal::Frame3 f = internal::any_frame(u);
+    e1 = Eigen::Vector3d(f.n[0], f.n[1], f.n[2]);
+    e2 = Eigen::Vector3d(f.b[0], f.b[1], f.b[2]);
   }
   /// \endcond
 
@@ -653,7 +680,10 @@ private:
   A `B_spline_curve_3` over `[0, 1]`: `P(s) = c(t0 + s (t1 - t0))`, `P'(s) = (t1 - t0) c'`,
   `P''(s) = (t1 - t0)^2 c''`, where `[t0, t1]` is the curve's domain. Made by
   `B_spline_curve_3::trajectory()`. The derivative of a curve whose control points repeat may
-  vanish: a sweep along it throws.
+  vanish. A sweep (`Swept_surface_3`, `Rubber_sweeper_deformation_3`) samples its frame at the 2049
+  parameters `s = k / 2048` and throws where the derivative vanishes at one of them; where it
+  vanishes between two samples, the frame there keeps the tangent of the sample below (the last
+  valid one) and stays finite.
 */
 template <class GeomTraits>
 class B_spline_trajectory_3
@@ -696,13 +726,14 @@ private:
   turn the 9-point circle of `B_spline_curve_3::circle()`); along `v` it is the profile with its own
   basis and domain. The control point `(i, j)` is control point `j` of the profile turned by the
   `i`-th arc angle (the arc midpoints pushed out by `1 / cos(half arc)`), with the weight of the
-  profile's point times `cos(half arc)` at the midpoints. A profile point on the axis is a pole:
-  its row of control points collapses and the tessellation closes it with a fan.
+  profile's point times `cos(half arc)` at the midpoints. A profile point on the axis (to a few
+  units in the last place of its coordinates) is a pole: its row of control points is that point
+  itself, repeated, and the tessellation closes it with a fan.
 
   Where the profile runs along `axis_direction` away from the axis, the normal `s_u x s_v` points
-  away from the axis. A full turn is not a periodic basis (the seam row is repeated, so
-  `tessellate()` duplicates its vertices; `CGAL::Polygon_mesh_processing::stitch_borders()` welds
-  them, since both rows are bitwise equal).
+  away from the axis. A full turn is not a periodic basis (`is_periodic_u()` is `false`: the seam's
+  control points are repeated, bitwise), but its first and last rows coincide, so `tessellate()`
+  welds them and the mesh is closed around the axis.
 
   \tparam GeomTraits a model of `Kernel`.
   \throws std::invalid_argument if `axis_direction` is null or not finite, `axis_point` is not
@@ -739,12 +770,16 @@ Tensor_product_surface_3<GeomTraits> make_surface_of_revolution(const B_spline_c
     const Eigen::Vector3d p = Curve::to_eigen(profile.control_point(j));
     const Eigen::Vector3d c = o + (p - o).dot(axis) * axis; // the foot on the axis
     const Eigen::Vector3d x = p - c, y = axis.cross(x);     // |x| = |y| = the distance to the axis
+    // a point on the axis to the rounding of its coordinates and of the foot (a few ulps) is a
+    // pole: every control point of its row is the profile's point itself, bitwise, not c + r(...)
+    const bool pole =
+      x.norm() <= 8 * std::numeric_limits<double>::epsilon() * (std::max)(p.cwiseAbs().maxCoeff(), o.cwiseAbs().maxCoeff());
     for(std::size_t i = 0; i < nu; ++i) {
       const double theta = step * double(i) / 2;
       const bool mid = i % 2 == 1;
       const double r = mid ? 1 / wm : 1;
       Point_3 q = profile.control_point(j);
-      if(i > 0)
+      if(i > 0 && !pole)
         q = (full && i + 1 == nu) ? control[nu * j] : Curve::to_point(c + r * (std::cos(theta) * x + std::sin(theta) * y));
       control[i + nu * j] = q;
       weights[i + nu * j] = profile.weight(j) * (mid ? wm : 1);
@@ -767,6 +802,9 @@ Tensor_product_surface_3<GeomTraits> make_surface_of_revolution(const B_spline_c
   points at the same relative parameter), the curve of lower degree is degree-elevated (Bezier
   decomposition, The NURBS Book, section 5.6), and the knots missing in either are inserted
   (Boehm). The result is exact, though not minimal (elevated interior knots keep full multiplicity).
+  A curve may jump at an interior knot of multiplicity `p + 1` (its pieces need not meet): the
+  surface keeps the jump, and basis functions that vanish identically (a knot repeated more than
+  `p + 1` times) are dropped.
 
   \tparam GeomTraits a model of `Kernel`.
   \throws std::invalid_argument if the bases differ and one of them is periodic, is not clamped
@@ -822,6 +860,7 @@ Tensor_product_surface_3<GeomTraits> make_ruled_surface(const B_spline_curve_3<G
       const Eigen::Vector3d p = Curve::to_eigen(c.control_point(i));
       h.control.emplace_back(w * p.x(), w * p.y(), w * p.z(), w);
     }
+    h.drop_null_functions();
     return h;
   };
   internal::Homogeneous_curve ha = homogeneous(a, false), hb = homogeneous(b, true);

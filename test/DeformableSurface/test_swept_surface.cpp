@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace DS = CGAL::Deformable_surface;
@@ -295,6 +296,87 @@ TEST_CASE("Quadrics as scalar fields: a hyperboloid meshed by the level set's ma
   }
   CHECK(worst < 0.1 * spacing);
   CHECK(CGAL::is_closed(tm)); // closed by the box
+}
+
+namespace {
+// the straight spine P(t) = ((t - t0)^3, 0, 0): P'(t0) = 0, while P' / |P'| is (1, 0, 0) on both sides
+struct Stationary_spine
+{
+  double t0;
+  Point point(double t) const { return Point((t - t0) * (t - t0) * (t - t0), 0, 0); }
+  Vector derivative(double t) const { return Vector(3 * (t - t0) * (t - t0), 0, 0); }
+  Vector second_derivative(double t) const { return Vector(6 * (t - t0), 0, 0); }
+};
+} // namespace
+
+TEST_CASE("Sweeps: a spine whose derivative vanishes between the frame samples", "[swept_surface]")
+{
+  using Stationary_sweep = DS::Swept_surface_3<K, Stationary_spine, Curve>;
+  const Curve profile = Curve::circle(Point(0, 0, 0), Vector(0, 0, 1), 0.1);
+  const double t0 = 1.0 / 3; // not a sample k / 2048
+  for(auto type : {DS::Moving_frame::ROTATION_MINIMIZING, DS::Moving_frame::FRENET}) {
+    const Stationary_sweep s(Stationary_spine{t0}, profile, type);
+    // the frame at t0 keeps the last valid tangent: on this straight spine the frame of t = 0
+    const auto f = s.frame(t0), f0 = s.frame(0);
+    CHECK(length(f.tangent - Vector(1, 0, 0)) < 1e-15);
+    CHECK(length(f.normal - f0.normal) < 1e-15);
+    CHECK(length(f.binormal - f0.binormal) < 1e-15);
+    for(double u : {0.0, 0.2, 0.7}) {
+      const Point p = s.point(u, t0);
+      CHECK(std::isfinite(CGAL::to_double(p.x())));
+      CHECK(std::isfinite(CGAL::to_double(p.y())));
+      CHECK(std::isfinite(CGAL::to_double(p.z())));
+      // the profile carried without rotation: continuous through t0
+      CHECK(length(p - (s.point(u, 0) + (s.spine().point(t0) - s.spine().point(0)))) < 1e-15);
+      CHECK(length(p - s.point(u, t0 + 1e-7)) < 1e-12);
+    }
+    Mesh tm;
+    CHECK(s.tessellate(tm, 16, 3) == 2 * 16 * 3); // the grid line v = 1/3 runs through t0
+    CHECK(CGAL::is_valid_polygon_mesh(tm));
+  }
+  // where P' vanishes at a sample, the constructor says so
+  CHECK_THROWS_WITH(Stationary_sweep(Stationary_spine{0.5}, profile),
+                    "Swept_surface_3: the trajectory is degenerate: its derivative vanishes at t = 0.500000");
+}
+
+TEST_CASE("Tessellation: too low resolutions throw instead of giving an invalid mesh", "[swept_surface]")
+{
+  const DS::Ellipsoid_3<K> egg(Point(1, 2, 3), 1, 2, 3);
+  Mesh tm;
+  CHECK(egg.tessellate(tm, 3, 2) == 6); // the smallest: a triangle and the two poles
+  CHECK(tm.number_of_vertices() == 5);
+  CHECK(CGAL::is_closed(tm));
+  CHECK(CGAL::is_valid_polygon_mesh(tm));
+  CHECK(DS::mesh_topology(tm).genus == 0);
+  for(std::size_t ru : {1, 2}) // around the periodic u: a parallel of 1 or 2 points has no area, its edges double
+    for(std::size_t rv : {2, 3})
+      CHECK_THROWS_WITH(egg.tessellate(tm, ru, rv), "tessellate_parametric_surface: the surface closes along u (periodic): "
+                                                    "resolution_u must be at least 3 (got " + std::to_string(ru) + ")");
+  CHECK(tm.number_of_vertices() == 0); // left empty
+  CHECK(tm.number_of_faces() == 0);
+  // between the poles: a single row of cells collapses entirely
+  CHECK_THROWS_WITH(egg.tessellate(tm, 8, 1), "tessellate_parametric_surface: the surface has a pole at both ends along v: "
+                                              "resolution_v must be at least 2 (got 1)");
+  CHECK_THROWS_AS(egg.tessellate(tm, 0, 4), std::invalid_argument);
+  // an open tube (no pole): one row of cells is a valid band
+  const Curve profile = Curve::circle(Point(0, 0, 0), Vector(0, 0, 1), 0.5);
+  const Sweep tube(Curve::segment(Point(0, 0, 0), Point(0, 0, 3)).trajectory(), profile);
+  CHECK(tube.tessellate(tm, 3, 1) == 6);
+  CHECK(CGAL::is_valid_polygon_mesh(tm));
+  CHECK_THROWS_AS(tube.tessellate(tm, 2, 5), std::invalid_argument);
+}
+
+TEST_CASE("Sweeps: the default first normal is the circle's first direction", "[swept_surface]")
+{
+  // B_spline_curve_3::circle() starts along the frame the sweep picks for a tangent along its normal
+  for(const Vector& n : {Vector(0, 0, 1), Vector(1, 2, 3), Vector(-3, 0.5, 0.1), Vector(0, 1, 1), Vector(1, 1, 1)}) {
+    const Point c(0.5, -1, 2);
+    const Curve circle = Curve::circle(c, n, 1);
+    const Sweep along(Curve::segment(c, c + n).trajectory(), circle);
+    const auto f = along.frame(0);
+    CHECK(length((circle.point(0) - c) - f.normal) < 1e-15);
+    CHECK(length((circle.point(0.25) - c) - f.binormal) < 1e-15);
+  }
 }
 
 TEST_CASE("Sweeps and quadrics: bad input", "[swept_surface]")

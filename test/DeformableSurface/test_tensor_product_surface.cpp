@@ -134,8 +134,25 @@ TEST_CASE("Tessellation: an open patch, a closed periodic tube", "[tensor_produc
   CGAL::Surface_mesh<Point> tm;
   const Surface cyl = cylinder();
   CHECK(cyl.tessellate(tm, 32, 4) == 2 * 32 * 4);
-  CHECK(tm.number_of_vertices() == 33 * 5); // the seam is duplicated: the clamped circle is not periodic
-  CHECK(DS::mesh_topology(tm).components == 1);
+  // the clamped circle is not periodic, but its seam rows coincide: welded into a tube
+  CHECK_FALSE(cyl.is_periodic_u());
+  CHECK(tm.number_of_vertices() == 32 * 5);
+  const auto tube = DS::mesh_topology(tm);
+  CHECK(tube.components == 1);
+  CHECK(tube.boundary_loops == 2);
+  CHECK(tube.genus == 0);
+  CHECK(CGAL::is_valid_polygon_mesh(tm));
+  // an open patch (no weld): the whole grid
+  const Surface patch = Surface::bezier(1, 1, {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(1, 1, 1)});
+  CHECK(patch.tessellate(tm, 1, 1) == 2);
+  CHECK(tm.number_of_vertices() == 4);
+  CHECK(patch.tessellate(tm, 5, 3) == 2 * 5 * 3);
+  CHECK(tm.number_of_vertices() == 6 * 4);
+  // a resolution below 3 around the welded seam would double its edges
+  CHECK_THROWS_WITH(cyl.tessellate(tm, 2, 4), "tessellate_parametric_surface: the surface closes along u (its first and last "
+                                              "columns of points coincide): resolution_u must be at least 3 (got 2)");
+  CHECK(tm.number_of_vertices() == 0); // left empty
+  CHECK(cyl.tessellate(tm, 3, 1) == 2 * 3);
 
   // a periodic direction closes: a torus of periodic cubic B-splines in both directions
   const std::size_t n = 8, m = 6;
@@ -312,13 +329,16 @@ TEST_CASE("Surfaces of revolution: the exact cylinder, cone and torus", "[tensor
     for(int b = 0; b <= 53; ++b)
       worst = (std::max)(worst, torus_distance(torus.point(a / 97.0, b / 53.0), 3, 1));
   CHECK(worst < 1e-12);
-  // the seam rows are bitwise equal: stitching them closes the mesh into a torus
-  CHECK(tm.number_of_vertices() == 49 * 25);
-  CGAL::Polygon_mesh_processing::stitch_borders(tm);
-  tm.collect_garbage();
+  // neither direction is a periodic basis, but the seam rows (the full turn, the closed section)
+  // coincide: the tessellation welds them into a closed torus
+  CHECK_FALSE(torus.is_periodic_u());
+  CHECK_FALSE(torus.is_periodic_v());
+  CHECK(tm.number_of_vertices() == 48 * 24);
   const auto topo = DS::mesh_topology(tm);
   CHECK(topo.is_closed());
   CHECK(topo.genus == 1);
+  CHECK(CGAL::is_valid_polygon_mesh(tm));
+  CGAL::Polygon_mesh_processing::stitch_borders(tm); // nothing left to stitch
   CHECK(tm.number_of_vertices() == 48 * 24);
   // the first derivatives against central differences (inside the arcs)
   for(double u : {0.1, 0.4, 0.6, 0.9})
@@ -354,6 +374,31 @@ TEST_CASE("Surfaces of revolution: the exact cylinder, cone and torus", "[tensor
       CHECK(axis_distance(p) == Approx(axis_distance(p0)).epsilon(1e-12));
       CHECK(CGAL::to_double((p - q) * d) == Approx(CGAL::to_double((p0 - q) * d)).epsilon(1e-12));
     }
+  }
+}
+
+TEST_CASE("Surfaces of revolution: poles and the seam far from the origin", "[tensor_product_surface]")
+{
+  // a profile from the axis to the axis (an oblique one through (o, o, o)): a closed genus-0 mesh of
+  // 15 parallels of 32 vertices and two poles, at every offset o
+  const double n = std::sqrt(14.0), r5 = std::sqrt(5.0);
+  const double d[3] = {1 / n, 2 / n, 3 / n}, e[3] = {2 / r5, -1 / r5, 0};
+  for(double o : {0.0, 1e3, 1e6, 1e9, 1e12}) {
+    const Curve profile(Basis(2, {0, 0, 0, 1, 1, 1}), {Point(o - d[0], o - d[1], o - d[2]), Point(o + e[0], o + e[1], o + e[2]),
+                                                      Point(o + d[0], o + d[1], o + d[2])});
+    const Surface s = DS::make_surface_of_revolution(profile, Point(o, o, o), Vector(1, 2, 3));
+    // the pole rows are the profile's end points themselves
+    for(std::size_t i = 0; i < s.basis_u().number_of_functions(); ++i) {
+      CHECK(s.control_point(i, 0) == profile.control_point(0));
+      CHECK(s.control_point(i, 2) == profile.control_point(2));
+    }
+    CGAL::Surface_mesh<Point> tm;
+    CHECK(s.tessellate(tm, 32, 16) == 2 * 32 * 16 - 2 * 32);
+    CHECK(tm.number_of_vertices() == 32 * 15 + 2);
+    const auto topo = DS::mesh_topology(tm);
+    CHECK(topo.is_closed());
+    CHECK(topo.genus == 0);
+    CHECK(topo.components == 1);
   }
 }
 
@@ -407,6 +452,53 @@ TEST_CASE("Ruled surfaces: the bilinear patch, common bases", "[tensor_product_s
     CHECK(w < 1e-12);
     CHECK(off < 1e-12);
   }
+}
+
+TEST_CASE("Ruled surfaces: a curve that jumps at a knot of multiplicity p + 1, null basis functions", "[tensor_product_surface]")
+{
+  // the distance between s(., 0) and a, s(., 1) and b, away from the jumps at u = 0.5 (one-sided there)
+  auto error = [](const Surface& s, const Curve& a, const Curve& b) {
+    double e = 0;
+    for(int k = 0; k <= 200; ++k) {
+      const double u = k / 200.0;
+      if(k == 100)
+        continue;
+      e = (std::max)({e, length(s.point(u, 0) - a.point(u)), length(s.point(u, 1) - b.point(u))});
+    }
+    for(double u : {0.5 - 1e-9, 0.5 + 1e-9})
+      e = (std::max)({e, length(s.point(u, 0) - a.point(u)), length(s.point(u, 1) - b.point(u))});
+    return e;
+  };
+  // a polyline that jumps at u = 1/2 (degree 1, the interior knot twice), elevated to degree 2
+  const Curve jump(Basis(1, {0, 0, 0.5, 0.5, 1, 1}), {Point(0, 1, 0), Point(0.5, 1, 0), Point(0.6, 1, 1), Point(1, 1, 0)});
+  const Curve arc(Basis(2, {0, 0, 0, 1, 1, 1}), {Point(0, 2, 0), Point(0.5, 2, 1), Point(1, 2, 0)});
+  CHECK(length(jump.point(0.5 - 1e-12) - Point(0.5, 1, 0)) < 1e-9);
+  CHECK(length(jump.point(0.5 + 1e-12) - Point(0.6, 1, 1)) < 1e-9);
+  for(const bool swap : {false, true}) {
+    const Curve &a = swap ? jump : arc, &b = swap ? arc : jump;
+    const Surface s = DS::make_ruled_surface(a, b);
+    CHECK(s.basis_u().degree() == 2);
+    CHECK(error(s, a, b) < 1e-12);
+    // the jump stays: the knot has multiplicity p + 1 = 3, and the rulings on both sides are the curves'
+    const auto& t = s.basis_u().knots();
+    CHECK(std::count(t.begin(), t.end(), 0.5) == 3);
+  }
+  // the discontinuous curve of the higher degree is not elevated, only refined
+  const Curve jump2(Basis(2, {0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1}),
+                    {Point(0, 0, 0), Point(0.2, 0, 1), Point(0.5, 0, 0), Point(0.5, 0, 2), Point(0.8, 0, 3), Point(1, 0, 2)});
+  const Curve seg = Curve::segment(Point(0, 1, 0), Point(1, 1, 0));
+  CHECK(error(DS::make_ruled_surface(jump2, seg), jump2, seg) < 1e-12);
+  CHECK(error(DS::make_ruled_surface(seg, jump2), seg, jump2) < 1e-12);
+  CHECK(error(DS::make_ruled_surface(jump, jump2), jump, jump2) < 1e-12);
+  // a knot repeated p + 2 times (at an end, inside) makes a basis function that vanishes: dropped,
+  // whatever its control point
+  const Curve extra(Basis(2, {0, 0, 0, 0, 1, 1, 1}), {Point(5, 5, 5), Point(0, 1, 0), Point(0.5, 1, 1), Point(1, 1, 0)});
+  const Surface se = DS::make_ruled_surface(seg, extra);
+  CHECK(error(se, seg, extra) < 1e-12);
+  CHECK(se.basis_u().knots() == std::vector<double>{0, 0, 0, 1, 1, 1});
+  CHECK(se.basis_u().number_of_functions() == 3);
+  const Curve inner(Basis(1, {0, 0, 0.5, 0.5, 0.5, 1, 1}), {Point(0, 1, 0), Point(0.5, 1, 0), Point(9, 9, 9), Point(0.6, 1, 1), Point(1, 1, 0)});
+  CHECK(error(DS::make_ruled_surface(arc, inner), arc, inner) < 1e-12);
 }
 
 TEST_CASE("NURBS curves and constructions: bad input", "[tensor_product_surface]")

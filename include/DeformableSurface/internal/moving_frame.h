@@ -52,11 +52,32 @@ struct Trajectory_holder final : Trajectory_base
   Trajectory traj;
 };
 
-// An orthonormal frame: the tangent and two normals (the columns of F).
+// An orthonormal, right-handed frame: the unit tangent t and the normals n and b = t x n. The
+// swept surfaces' F = [N B T] has the columns n, b, t (the profile's x, y, z axes); the rubber
+// sweeper's local coordinates L(v) = F(0)^-1 (v - P(0)) are stored in the order (t, n, b).
 struct Frame3
 {
   Vec3 t, n, b;
 };
+
+// A frame with the unit tangent t and the normal n from the coordinate axis least aligned with t
+// (the first such axis on a tie), projected into the plane orthogonal to t.
+inline Frame3 any_frame(const Vec3& t)
+{
+  const int k = std::abs(t[0]) <= std::abs(t[1]) && std::abs(t[0]) <= std::abs(t[2]) ? 0 : (std::abs(t[1]) <= std::abs(t[2]) ? 1 : 2);
+  Vec3 e{0, 0, 0};
+  e[std::size_t(k)] = 1;
+  Vec3 n = e - dot3(e, t) * t;
+  n = (1 / norm3(n)) * n;
+  return {t, n, cross3(t, n)};
+}
+
+// d / |d|, or `fallback` where that is not finite (d = 0: the curve stops)
+inline Vec3 unit_or(const Vec3& d, const Vec3& fallback)
+{
+  const Vec3 u = (1 / norm3(d)) * d;
+  return finite3(u) ? u : fallback;
+}
 
 // One step of the double reflection method from the frame `f` at `x0` to the point `x1` with the
 // unit tangent `t1`.
@@ -161,8 +182,9 @@ public:
     const Sample& s = samples_[j];
     if(t == j * step_)
       return s.frame;
-    const Vec3 d = curve_->derivative(t);
-    return double_reflection(s.frame, s.p, curve_->point(t), (1 / norm3(d)) * d);
+    // where P' vanishes between the samples (where it vanishes at a sample the constructor throws)
+    // the tangent is the sample's: the last valid one
+    return double_reflection(s.frame, s.p, curve_->point(t), unit_or(curve_->derivative(t), s.tangent));
   }
 
   // L(v) = F(0)^-1 (v - P(0))
@@ -201,7 +223,7 @@ public:
         p = (2 * u3 - 3 * u2 + 1) * a.p + (step_ * (u3 - 2 * u2 + u)) * a.d + (3 * u2 - 2 * u3) * b.p +
             (step_ * (u3 - u2)) * b.d;
         const Vec3 d = ((6 * u2 - 6 * u) / step_) * (a.p - b.p) + (3 * u2 - 4 * u + 1) * a.d + (3 * u2 - 2 * u) * b.d;
-        f = double_reflection(a.frame, a.p, p, (1 / norm3(d)) * d, false);
+        f = double_reflection(a.frame, a.p, p, unit_or(d, a.tangent), false); // the sample's tangent where d = 0
       }
     }
     return p + l[0] * f.t + l[1] * f.n + l[2] * f.b;
@@ -213,16 +235,6 @@ private:
     Vec3 p, d, tangent; // P, P' and P' / |P'|
     Frame3 frame;
   };
-
-  static Frame3 any_frame(const Vec3& t)
-  {
-    const int k = std::abs(t[0]) <= std::abs(t[1]) && std::abs(t[0]) <= std::abs(t[2]) ? 0 : (std::abs(t[1]) <= std::abs(t[2]) ? 1 : 2);
-    Vec3 e{0, 0, 0};
-    e[std::size_t(k)] = 1;
-    Vec3 n = e - dot3(e, t) * t;
-    n = (1 / norm3(n)) * n;
-    return {t, n, cross3(t, n)};
-  }
 
   static Frame3 frame_with_normal(const Vec3& t, const Vec3& normal, const char* where)
   {
