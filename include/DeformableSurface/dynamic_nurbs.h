@@ -8,6 +8,7 @@
 /// D-NURBS patch to a point set.
 
 #include <DeformableSurface/internal/checks.h>
+#include <DeformableSurface/internal/eigen_conversions.h>
 #include <DeformableSurface/lagrangian_dynamics.h>
 #include <DeformableSurface/tensor_product_surface.h>
 #include <DeformableSurface/visitor.h>
@@ -358,6 +359,24 @@ public:
   void set_force_field(Force_field f) { field_ = std::move(f); }
 
   /*!
+    An image (or any scalar) potential `P` as the force field: `f = -weight grad P(s)` per unit
+    parameter area, so the surface slides down `P` (for an image, `P` a negated edge strength, such as
+    `-|grad I|`, pulls it onto the edges). The field is copied.
+    \tparam ScalarField a model of `ScalarField_3`
+    \throws std::invalid_argument if `weight` is not finite.
+  */
+  template <class ScalarField>
+  void set_potential_field(const ScalarField& potential, double weight)
+  {
+    if(!std::isfinite(weight))
+      internal::throw_invalid_argument("Dynamic_nurbs_3::set_potential_field", "the weight is not finite");
+    field_ = [potential, weight](const Point_3& p, const Vector_3&) {
+      const auto g = potential.gradient(typename ScalarField::Point_3(p.x(), p.y(), p.z()));
+      return Vector_3(-weight * CGAL::to_double(g.x()), -weight * CGAL::to_double(g.y()), -weight * CGAL::to_double(g.z()));
+    };
+  }
+
+  /*!
     A constant force `f` at the material point `(u, v)` of patch `k`. Returns its index.
     \throws std::invalid_argument on a bad patch or a force that is not finite.
   */
@@ -366,7 +385,7 @@ public:
     check_parameters(k, u, v, "Dynamic_nurbs_3::add_point_load");
     if(!(internal::is_finite_number(f.x()) && internal::is_finite_number(f.y()) && internal::is_finite_number(f.z())))
       internal::throw_invalid_argument("Dynamic_nurbs_3::add_point_load", "the force is not finite");
-    loads_.push_back(Load{k, u, v, to_eigen(f)});
+    loads_.push_back(Load{k, u, v, internal::to_eigen(f)});
     return loads_.size() - 1;
   }
 
@@ -382,7 +401,7 @@ public:
     internal::check_positive(stiffness, where, "stiffness");
     if(!internal::is_finite_point_3(anchor))
       internal::throw_invalid_argument(where, "the anchor is not finite");
-    springs_.push_back(Spring{k, u, v, to_eigen(anchor), stiffness});
+    springs_.push_back(Spring{k, u, v, internal::to_eigen(anchor), stiffness});
     springs_changed_ = true;
     return springs_.size() - 1;
   }
@@ -394,7 +413,7 @@ public:
       internal::throw_invalid_argument("Dynamic_nurbs_3::move_spring", "no spring " + std::to_string(s));
     if(!internal::is_finite_point_3(anchor))
       internal::throw_invalid_argument("Dynamic_nurbs_3::move_spring", "the anchor is not finite");
-    springs_[s].anchor = to_eigen(anchor);
+    springs_[s].anchor = internal::to_eigen(anchor);
   }
 
   /*!
@@ -421,7 +440,7 @@ public:
     for(const auto& p : points) {
       if(!internal::is_finite_point_3(p))
         internal::throw_invalid_argument(where, "data point " + std::to_string(data.size()) + " is not finite");
-      data.push_back(to_eigen(p));
+      data.push_back(internal::to_eigen(p));
     }
     data_ = std::move(data);
     data_stiffness_ = stiffness;
@@ -539,7 +558,7 @@ public:
     c.a = k;
     c.u = u;
     c.v = v;
-    c.target = to_eigen(target);
+    c.target = internal::to_eigen(target);
     constraints_.push_back(c);
     invalidate_constraints();
   }
@@ -818,14 +837,6 @@ private:
     std::array<Eigen::Vector3d, 6> s;
   };
 
-  static Eigen::Vector3d to_eigen(const Point_3& p)
-  {
-    return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
-  static Eigen::Vector3d to_eigen(const Vector_3& p)
-  {
-    return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
   static void normalize(std::vector<double>& t)
   {
     const double a = t.front(), b = t.back();
@@ -1284,7 +1295,7 @@ private:
           if(nrm.norm() > 0)
             nrm.normalize();
           const Vector_3 fv = field_(Point_3(l.s[0].x(), l.s[0].y(), l.s[0].z()), Vector_3(nrm.x(), nrm.y(), nrm.z()));
-          add_force(k, l, jw * to_eigen(fv));
+          add_force(k, l, jw * internal::to_eigen(fv));
         });
     }
     for(const Load& load : loads_)

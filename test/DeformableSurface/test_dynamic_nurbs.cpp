@@ -220,6 +220,36 @@ TEST_CASE("a patch under gravity with fixed corners settles to the static soluti
   CHECK(model.deformation_energy() > 0);
 }
 
+namespace {
+// the potential P(x) = 2 z + |x - (0.5, 0.5, 0)|^2 / 10 as a ScalarField_3
+struct Bowl
+{
+  using FT = double;
+  using Point_3 = Point;
+  using Vector_3 = Vector;
+  FT value(const Point& p) const { return 2 * p.z() + CGAL::to_double((p - Point(0.5, 0.5, 0)).squared_length()) / 10; }
+  Vector gradient(const Point& p) const { return Vector(0, 0, 2) + (p - Point(0.5, 0.5, 0)) / 5; }
+};
+} // namespace
+
+TEST_CASE("a potential field pulls like the force field of its negated gradient", "[dynamic_nurbs]")
+{
+  DS::Dynamic_nurbs_parameters prm;
+  prm.bending_uu = prm.bending_vv = 0.01;
+  Model a(flat_patch(3, 5), prm), b(flat_patch(3, 5), prm);
+  for(Model* m : {&a, &b}) {
+    m->fix_control_point(0, 0, 0);
+    m->fix_control_point(0, 4, 4);
+    m->fix_control_point(0, 4, 0);
+  }
+  a.set_potential_field(Bowl(), 0.5);
+  b.set_force_field([](const Point& p, const Vector&) { return -0.5 * (Vector(0, 0, 2) + (p - Point(0.5, 0.5, 0)) / 5); });
+  const Eigen::VectorXd pa = a.static_solution(), pb = b.static_solution();
+  CHECK((pa - pb).cwiseAbs().maxCoeff() < 1e-14);
+  CHECK(pa.maxCoeff() > 0);
+  CHECK_THROWS_WITH(a.set_potential_field(Bowl(), std::nan("")), Catch::Contains("not finite"));
+}
+
 TEST_CASE("springs, point loads and fixed surface points", "[dynamic_nurbs]")
 {
   DS::Dynamic_nurbs_parameters prm;
