@@ -13,6 +13,8 @@
 #include <DeformableSurface/tensor_product_surface.h>
 #include <DeformableSurface/visitor.h>
 
+#include <boost/container/small_vector.hpp>
+
 #include <Eigen/Dense>
 #include <Eigen/QR>
 #include <Eigen/Sparse>
@@ -286,7 +288,10 @@ public:
           internal::throw_invalid_argument(where, "weight " + std::to_string(d / 4) + " is below the minimum weight");
     q_ = p;
     v_.setZero();
-    invalidate();
+    if(m_ == 4) // M, K and the constraint rows depend on the weights only
+      invalidate();
+    else
+      factorized_ = false;
   }
 
   /// The current shape of patch `k`.
@@ -829,11 +834,14 @@ private:
   // The local functions at (u, v): the rational basis R and its derivatives (0: value, 1: u, 2: v,
   // 3: uu, 4: uv, 5: vv), with dynamic weights also the weight columns of J and their derivatives,
   // and s with its derivatives.
+  // small buffers: (p + 1) (q + 1) functions fit in place up to bicubic (no allocation per call)
+  template <class T>
+  using Buffer = boost::container::small_vector<T, 16>;
   struct Local
   {
-    std::vector<std::size_t> index;
-    std::array<std::vector<double>, 6> R;
-    std::array<std::vector<Eigen::Vector3d>, 6> Jw;
+    Buffer<std::size_t> index;
+    std::array<Buffer<double>, 6> R;
+    std::array<Buffer<Eigen::Vector3d>, 6> Jw;
     std::array<Eigen::Vector3d, 6> s;
   };
 
@@ -905,7 +913,7 @@ private:
   Local local(std::size_t k, double u, double v, int order) const
   {
     const Patch& p = patches_[k];
-    Eigen::MatrixXd Nu, Nv;
+    thread_local Eigen::MatrixXd Nu, Nv; // kept per thread: no allocation per call
     const std::size_t fu = p.bu.evaluate(u, order, Nu), fv = p.bv.evaluate(v, order, Nv);
     const std::size_t nu = p.bu.number_of_functions(), nv = p.bv.number_of_functions();
     const int terms = order == 0 ? 1 : (order == 1 ? 3 : 6);
@@ -913,14 +921,14 @@ private:
     const std::size_t L = std::size_t(Nu.cols() * Nv.cols());
     Local l;
     l.index.resize(L);
-    std::array<std::vector<double>, 6> N; // the tensor-product B-splines and derivatives
+    std::array<Buffer<double>, 6> N; // the tensor-product B-splines and derivatives
     for(int t = 0; t < terms; ++t) {
       N[std::size_t(t)].resize(L);
       l.R[std::size_t(t)].resize(L);
     }
     std::array<double, 6> W{};
-    std::vector<Eigen::Vector3d> P(L);
-    std::vector<double> w(L);
+    Buffer<Eigen::Vector3d> P(L);
+    Buffer<double> w(L);
     for(Eigen::Index b = 0; b < Nv.cols(); ++b)
       for(Eigen::Index a = 0; a < Nu.cols(); ++a) {
         const std::size_t x = std::size_t(a + Nu.cols() * b);
@@ -937,7 +945,7 @@ private:
         }
       }
     // phi = N / W and its derivatives by the quotient rule; R = w phi
-    std::array<std::vector<double>, 6> phi;
+    std::array<Buffer<double>, 6> phi;
     for(int t = 0; t < terms; ++t)
       phi[std::size_t(t)].resize(L);
     const double W0 = W[0];
@@ -1016,7 +1024,8 @@ private:
         }
     }
   }
-  void scatter(std::size_t k, const std::vector<std::size_t>& index, const Eigen::MatrixXd& e,
+  template <class Index>
+  void scatter(std::size_t k, const Index& index, const Eigen::MatrixXd& e,
                std::vector<Eigen::Triplet<double> >& t) const
   {
     const std::size_t L = index.size();
@@ -1305,7 +1314,7 @@ private:
     struct Element
     {
       std::size_t patch;
-      std::vector<std::size_t> index;
+      Buffer<std::size_t> index;
       Eigen::MatrixXd e;
     };
     std::map<std::pair<std::size_t, std::size_t>, Element> elements;

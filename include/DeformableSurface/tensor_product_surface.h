@@ -140,8 +140,13 @@ public:
     const int p = p_;
     const int nd = (std::max)(0, (std::min)(derivatives, p));
     // The NURBS Book, A2.3
-    Eigen::MatrixXd ndu(p + 1, p + 1);
-    std::vector<double> left(std::size_t(p) + 1), right(std::size_t(p) + 1);
+    // scratch space kept per thread: evaluation is the inner loop of fitting and of the D-NURBS
+    thread_local Eigen::MatrixXd ndu, a;
+    thread_local std::vector<double> left, right;
+    ndu.resize(p + 1, p + 1);
+    a.resize(2, p + 1);
+    left.resize(std::size_t(p) + 1);
+    right.resize(std::size_t(p) + 1);
     ndu(0, 0) = 1;
     for(int j = 1; j <= p; ++j) {
       left[std::size_t(j)] = u - knots_[span + 1 - std::size_t(j)];
@@ -155,10 +160,9 @@ public:
       }
       ndu(j, j) = saved;
     }
-    values = Eigen::MatrixXd::Zero(derivatives + 1, p + 1);
+    values.setZero(derivatives + 1, p + 1);
     for(int j = 0; j <= p; ++j)
       values(0, j) = ndu(j, p);
-    Eigen::MatrixXd a(2, p + 1);
     for(int r = 0; r <= p; ++r) {
       int s1 = 0, s2 = 1;
       a(0, 0) = 1;
