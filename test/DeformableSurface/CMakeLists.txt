@@ -46,6 +46,7 @@ ds_add_test(test_tensor_product_surface)
 ds_add_test(test_deformable_superquadric)
 ds_add_test(test_swept_surface)
 ds_add_test(test_dynamic_nurbs)
+ds_add_test(test_probabilistic_fitting)
 
 # The installed package works for a consumer: install into a scratch prefix, then configure and
 # build a small out-of-tree project that calls find_package(DeformableSurface).
@@ -120,4 +121,11 @@ add_test(NAME test_superquadric_examples
 # data (rms) with one boundary loop, by the fit and by the dynamics; bad options fail with one line.
 add_test(NAME test_dynamic_nurbs_examples
   COMMAND sh -c "'${CMAKE_BINARY_DIR}/bin/fit_dynamic_nurbs' '${DS_DATA_DIR}/meshes/nefertiti.off' dn.off --points 1500 --control 8 --iterations 20 --picture dn.png > dn.out && grep -q '^points=1500$' dn.out && grep -q '^control_points=64$' dn.out && grep -q '^boundary_loops=1$' dn.out && awk -F= '/^rms_relative=/{exit !($2 < 0.01)}' dn.out && grep -q '^max_distance=' dn.out && grep -q '^seconds=' dn.out && test -s dn.off && test -s dn.png && '${CMAKE_BINARY_DIR}/bin/fit_dynamic_nurbs' '${DS_DATA_DIR}/meshes/nefertiti.off' dnd.off --points 1000 --control 6 --iterations 60 --dynamics > dnd.out && grep -q '^mode=dynamics$' dnd.out && awk -F= '/^rms_relative=/{exit !($2 < 0.01)}' dnd.out && ! '${CMAKE_BINARY_DIR}/bin/fit_dynamic_nurbs' --control 2 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/fit_dynamic_nurbs' --bogus 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/fit_dynamic_nurbs' /nonexistent.off 2>/dev/null"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The tracking example: the generated disc sequence is tracked within half a pixel (fit and filter)
+# with a consistent filter (mean NIS near 3, 90% of the frames within the 95% bounds); the contour
+# follows the silhouettes of the rotating bunny within a pixel; bad options fail with one line.
+add_test(NAME test_probabilistic_fitting_examples
+  COMMAND sh -c "'${CMAKE_BINARY_DIR}/bin/track_shape' disc --frames 20 --picture tsd.png > tsd.out && grep -q '^mode=disc$' tsd.out && grep -q '^frames=20$' tsd.out && awk -F= '/^fit_max_error=/{exit !($2 < 0.5)}' tsd.out && awk -F= '/^filter_max_error=/{exit !($2 < 0.5)}' tsd.out && awk -F= '/^mean_nis=/{exit !($2 > 1 && $2 < 6)}' tsd.out && awk -F= '/^nis_consistent=/{exit !($2 >= 0.9)}' tsd.out && grep -q '^seconds=' tsd.out && test -s tsd.png && '${CMAKE_BINARY_DIR}/bin/track_shape' silhouette --frames 8 --mesh '${DS_DATA_DIR}/meshes/bunny00.off' --picture tss.png > tss.out && grep -q '^mode=silhouette$' tss.out && grep -q '^points=80$' tss.out && awk -F= '/^mean_distance=/{exit !($2 < 1)}' tss.out && grep -q '^mean_nis_per_dof=' tss.out && test -s tss.png && ! '${CMAKE_BINARY_DIR}/bin/track_shape' square 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/track_shape' --frames 1 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/track_shape' --noise -1 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/track_shape' silhouette --mesh /nonexistent.off 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/track_shape' --bogus 2>/dev/null"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
