@@ -18,6 +18,7 @@
 #include <CGAL/number_utils.h>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -274,7 +275,8 @@ Map_fit_result map_fit(const ProbabilisticModel& model, const Eigen::VectorXd& s
     Eigen::MatrixXd h;
     double data = 0, prior = 0, energy = 0;
   };
-  auto evaluate = [&](const Eigen::VectorXd& u, State& s) {
+  // a trial point where the model is not finite is rejected like one of higher energy; at the start it is an error
+  auto evaluate = [&](const Eigen::VectorXd& u, State& s, bool trial) {
     Eigen::MatrixXd j, hs;
     Eigen::VectorXd gs;
     model.residuals(u, s.r, j);
@@ -286,8 +288,13 @@ Map_fit_result map_fit(const ProbabilisticModel& model, const Eigen::VectorXd& s
       gs = Eigen::VectorXd::Zero(n);
       hs = Eigen::MatrixXd::Zero(n, n);
     }
-    if(!s.r.allFinite() || !j.allFinite() || !std::isfinite(s0) || !gs.allFinite() || !hs.allFinite())
+    if(!s.r.allFinite() || !j.allFinite() || !std::isfinite(s0) || !gs.allFinite() || !hs.allFinite()) {
+      if(trial) {
+        s.energy = std::numeric_limits<double>::infinity();
+        return;
+      }
       throw std::runtime_error(std::string(where) + ": the model returned a residual, Jacobian or prior term that is not finite");
+    }
     s.u = u;
     s.data = 0.5 * s.r.squaredNorm() / s2;
     s.prior = lambda * s0;
@@ -298,7 +305,7 @@ Map_fit_result map_fit(const ProbabilisticModel& model, const Eigen::VectorXd& s
 
   Map_fit_result result;
   State cur, trial;
-  evaluate(start, cur);
+  evaluate(start, cur, false);
   double mu = parameters.initial_damping;
   for(std::size_t it = 0; it < parameters.maximum_number_of_iterations; ++it) {
     result.iterations = it + 1;
@@ -320,7 +327,7 @@ Map_fit_result map_fit(const ProbabilisticModel& model, const Eigen::VectorXd& s
     }
     const double small = parameters.tolerance * (1 + cur.u.cwiseAbs().maxCoeff());
     const bool tiny_step = step.cwiseAbs().maxCoeff() <= small;
-    evaluate(cur.u + step, trial);
+    evaluate(cur.u + step, trial, true);
     if(trial.energy <= cur.energy) {
       std::swap(cur, trial);
       mu /= 3;
@@ -507,6 +514,7 @@ public:
     internal::check_non_negative(dt, "Kalman_filter::predict", "dt");
     if(prm_.dynamics == Kalman_dynamics::CONSTANT_POSITION) {
       p_.diagonal() += dt * q_;
+      check_state("Kalman_filter::predict");
       return;
     }
     const Eigen::Index m = dimension();
@@ -520,6 +528,7 @@ public:
       p_(i + n_, i) += q_(i) * dt * dt / 2;
       p_(i + n_, i + n_) += q_(i) * dt;
     }
+    check_state("Kalman_filter::predict");
   }
 
   /*!
@@ -553,10 +562,18 @@ public:
     s_ = s;
     nis_ = y.dot(llt.solve(y));
     ++updates_;
+    check_state(where);
     return nis_;
   }
 
 private:
+  // the state and covariance stay finite (an enormous dt or measurement would overflow them)
+  void check_state(const char* where) const
+  {
+    if(!x_.allFinite() || !p_.allFinite())
+      throw std::runtime_error(std::string(where) + ": the state or its covariance overflowed (is dt or the noise too large?)");
+  }
+
   void check_covariance(const Eigen::MatrixXd& c, const char* where, const char* what) const
   {
     if(c.rows() != n_ || c.cols() != n_)
@@ -695,7 +712,18 @@ public:
         a.row(Eigen::Index(k)) << d.x(), d.y(), 1;
         b(Eigen::Index(k)) = -d.squaredNorm();
       }
-      const Eigen::Vector3d s = a.colPivHouseholderQr().solve(b);
+      const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+      // the points' spread decides: collinear points leave the 3 x 3 system singular
+      double spread = 0;
+      for(const auto& q : p_)
+        spread = (std::max)(spread, (q - m).norm());
+      Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+      for(const auto& q : p_)
+        cov += (q - m) * (q - m).transpose();
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> pca(cov);
+      if(!(pca.eigenvalues()(0) > 1e-18 * (std::max)(1e-300, pca.eigenvalues()(1))) || !(spread > 0))
+        internal::throw_invalid_argument(where, "the edge points do not determine a circle (collinear?)");
+      const Eigen::Vector3d s = qr.solve(b);
       const Eigen::Vector2d c = m - 0.5 * s.head<2>();
       const double rho2 = 0.25 * s.head<2>().squaredNorm() - s(2);
       if(!(rho2 > 0) || !std::isfinite(rho2) || !c.allFinite())
@@ -780,6 +808,8 @@ std::vector<typename ScalarField::Point_2> disc_edge_points(const ScalarField& i
     internal::throw_invalid_argument(where, "the centre is not finite");
   std::vector<Point_2> out;
   const double lo = (std::max)(step, radius - band), hi = radius + band;
+  if(!((hi - lo) / step <= 1e6))
+    internal::throw_invalid_argument(where, "the band is more than a million steps wide");
   const std::size_t samples = std::size_t(std::ceil((hi - lo) / step)) + 1;
   std::vector<double> v(samples + 2), d(samples);
   for(std::size_t k = 0; k < rays; ++k) {
@@ -1088,6 +1118,134 @@ private:
   std::vector<Observation> data_;
   Gaussian_prior prior_;
   bool dynamic_ = false;
+};
+
+
+/*!
+  \ingroup PkgDeformableSurfaceProbabilistic
+
+  A superquadric (`Superquadric_3`, the global part of a deformable superquadric) as a
+  probabilistic model. The 14 parameters are the centre `c` (3), a rotation vector `omega` (3: the
+  rotation is `exp([omega]) R0`, `R0` the start's), the semi-axes `A1 = a a1, A2 = a a2, A3 = a a3`,
+  the squareness `e1, e2`, the tapering `t1, t2` and the bending `b`. A data point `x_k` gives the
+  radial distance residual `r_k = |x_k - c| (1 - F(x_k)^(-e1 / 2))` (Jaklic, Leonardis, Solina), `F` the
+  inside-outside function: about the distance from `x_k` to the surface along the ray from the
+  centre, 0 on it. The Jacobian is taken by central differences. The prior is a `Gaussian_prior`
+  (none by default; for example around the start, or a known shape); parameters that leave the
+  superquadric's valid range (sizes `> 0`, squareness in `[0.05, 4]`, tapering in `(-1, 1)`) are
+  clamped to it when the residuals are evaluated.
+
+  A model of `ProbabilisticModel`.
+  \tparam Superquadric `Superquadric_3<GeomTraits>` (the adapter uses its `Point_3`, `Parameters`,
+          `parameters()` and `inside_outside_function()`)
+*/
+template <class Superquadric>
+class Superquadric_model_3
+{
+public:
+  using Point_3 = typename Superquadric::Point_3; ///< the point type
+
+  /*!
+    The model of the superquadric `start` (the fit starts there) and the points `data`.
+    \throws std::invalid_argument if there are fewer than 14 points or one is not finite.
+  */
+  template <class PointRange>
+  Superquadric_model_3(const Superquadric& start, const PointRange& data) : start_(start)
+  {
+    constexpr const char* where = "Superquadric_model_3";
+    for(const auto& p : data) {
+      if(!internal::is_finite_point_3(p))
+        internal::throw_invalid_argument(where, "point " + std::to_string(points_.size()) + " is not finite");
+      points_.push_back(Point_3(p.x(), p.y(), p.z()));
+    }
+    if(points_.size() < 14)
+      internal::throw_invalid_argument(where, "at least 14 points are needed (got " + std::to_string(points_.size()) + ")");
+    const auto& q = start.parameters();
+    u0_.resize(14);
+    u0_ << q.center[0], q.center[1], q.center[2], 0, 0, 0, q.a * q.a1, q.a * q.a2, q.a * q.a3, q.e1, q.e2, q.t1, q.t2, q.b;
+    const Eigen::Quaterniond r0(q.rotation[0], q.rotation[1], q.rotation[2], q.rotation[3]);
+    r0_ = r0.normalized().toRotationMatrix();
+    scale_ = (std::max)({u0_(6), u0_(7), u0_(8)});
+    prior_ = Gaussian_prior(u0_, Eigen::MatrixXd::Zero(14, 14));
+  }
+
+  /// 14.
+  std::size_t number_of_parameters() const { return 14; }
+  /// The start's parameters (its rotation vector is 0).
+  Eigen::VectorXd initial_parameters() const { return u0_; }
+  /// Sets the prior. \throws std::invalid_argument unless it has 14 parameters.
+  void set_prior(const Gaussian_prior& prior)
+  {
+    if(prior.mean().size() != 14)
+      internal::throw_invalid_argument("Superquadric_model_3::set_prior", "the prior must have 14 parameters");
+    prior_ = prior;
+  }
+  /// The prior.
+  const Gaussian_prior& gaussian_prior() const { return prior_; }
+
+  /// The superquadric of the parameters `u` (clamped to the valid range).
+  Superquadric superquadric(const Eigen::VectorXd& u) const
+  {
+    typename Superquadric::Parameters q = start_.parameters();
+    q.center = {{u(0), u(1), u(2)}};
+    const Eigen::Vector3d omega = u.segment<3>(3);
+    const double angle = omega.norm();
+    const Eigen::Matrix3d r = (angle > 0 ? Eigen::AngleAxisd(angle, omega / angle).toRotationMatrix() : Eigen::Matrix3d::Identity()) * r0_;
+    const Eigen::Quaterniond quaternion(r);
+    q.rotation = {{quaternion.w(), quaternion.x(), quaternion.y(), quaternion.z()}};
+    q.a = 1;
+    q.a1 = (std::max)(u(6), 1e-9 * scale_);
+    q.a2 = (std::max)(u(7), 1e-9 * scale_);
+    q.a3 = (std::max)(u(8), 1e-9 * scale_);
+    q.e1 = std::clamp(u(9), 0.05, 4.0);
+    q.e2 = std::clamp(u(10), 0.05, 4.0);
+    q.t1 = std::clamp(u(11), -0.999, 0.999);
+    q.t2 = std::clamp(u(12), -0.999, 0.999);
+    q.b = u(13);
+    return Superquadric(q);
+  }
+
+  /// The radial distances and their Jacobian (central differences).
+  void residuals(const Eigen::VectorXd& u, Eigen::VectorXd& r, Eigen::MatrixXd& jacobian) const
+  {
+    r = distances(u);
+    jacobian.resize(r.size(), 14);
+    for(Eigen::Index c = 0; c < 14; ++c) {
+      // steps in the parameter's own unit: lengths scale with the shape, angles and shape factors do not
+      const double h = 1e-6 * ((c < 3 || (c >= 6 && c < 9)) ? scale_ : 1.0);
+      Eigen::VectorXd a = u, b = u;
+      a(c) += h;
+      b(c) -= h;
+      jacobian.col(c) = (distances(a) - distances(b)) / (2 * h);
+    }
+  }
+  /// The prior's energy at unit weight.
+  double prior(const Eigen::VectorXd& u, Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian) const
+  {
+    return prior_(u, gradient, hessian);
+  }
+
+private:
+  Eigen::VectorXd distances(const Eigen::VectorXd& u) const
+  {
+    const Superquadric sq = superquadric(u);
+    const double e1 = sq.parameters().e1;
+    Eigen::VectorXd r(Eigen::Index(points_.size()));
+    for(std::size_t k = 0; k < points_.size(); ++k) {
+      const Point_3& x = points_[k];
+      const double dx = CGAL::to_double(x.x()) - u(0), dy = CGAL::to_double(x.y()) - u(1), dz = CGAL::to_double(x.z()) - u(2);
+      const double f = sq.inside_outside_function(x);
+      r(Eigen::Index(k)) = std::sqrt(dx * dx + dy * dy + dz * dz) * (f > 0 ? 1 - std::pow(f, -e1 / 2) : -1.0);
+    }
+    return r;
+  }
+
+  Superquadric start_;
+  std::vector<Point_3> points_;
+  Eigen::VectorXd u0_;
+  Eigen::Matrix3d r0_;
+  double scale_ = 1;
+  Gaussian_prior prior_;
 };
 
 } // namespace Deformable_surface

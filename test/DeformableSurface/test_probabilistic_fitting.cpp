@@ -1,6 +1,7 @@
 #include <DeformableSurface/probabilistic_fitting.h>
 
 #include <DeformableSurface/active_contour_2.h>
+#include <DeformableSurface/deformable_superquadric.h>
 #include <DeformableSurface/dynamic_nurbs.h>
 #include <DeformableSurface/image_field_2.h>
 
@@ -67,6 +68,11 @@ std::string message_of(F f)
 
 TEST_CASE("chi-square quantiles", "[probabilistic_fitting]")
 {
+  // dof 1 and 2 at the 95% bounds (exact: 9.8207e-4, 5.02389; 0.0506356, 7.37776)
+  CHECK(DS::chi_square_quantile(0.025, 1) == Approx(0.000982069117175).epsilon(1e-9));
+  CHECK(DS::chi_square_quantile(0.975, 1) == Approx(5.02388618731489).epsilon(1e-9));
+  CHECK(DS::chi_square_quantile(0.025, 2) == Approx(0.0506356159685797).epsilon(1e-9));
+  CHECK(DS::chi_square_quantile(0.975, 2) == Approx(7.37775890822789).epsilon(1e-9));
   CHECK(DS::chi_square_quantile(0.95, 1) == Approx(3.841458821).epsilon(1e-8));
   CHECK(DS::chi_square_quantile(0.025, 3) == Approx(0.2157952826).epsilon(1e-8));
   CHECK(DS::chi_square_quantile(0.975, 3) == Approx(9.348403604).epsilon(1e-8));
@@ -350,6 +356,16 @@ TEST_CASE("bad input gets a clear error", "[probabilistic_fitting]")
   CHECK(message_of<std::invalid_argument>([&] { filter.predict(-1); }) ==
         "Kalman_filter::predict: parameter 'dt' must be a non-negative finite number (got -1)");
   CHECK(filter.number_of_updates() == 0); // nothing happened
+  CHECK(filter.state() == Eigen::VectorXd(Eigen::Vector3d::Zero()));
+  // an enormous time step overflows the covariance: an error, not a NaN state later
+  DS::Kalman_filter_parameters cv;
+  cv.dynamics = DS::Kalman_dynamics::CONSTANT_VELOCITY;
+  cv.process_noise = 1;
+  DS::Kalman_filter moving(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(), cv);
+  CHECK_THROWS_WITH(moving.predict(1e200), Catch::Contains("overflowed"));
+  // collinear edge points do not make a disc
+  const std::vector<Point_2> line{Point_2(0, 0), Point_2(1, 0), Point_2(2, 0), Point_2(3, 0)};
+  CHECK_THROWS_WITH(DS::Disc_model_2<K>(line), Catch::Contains("collinear"));
 }
 
 TEST_CASE("the contour model's prior is the snake's internal energy, and its fit lands on the edge", "[probabilistic_fitting]")
@@ -460,4 +476,68 @@ TEST_CASE("the D-NURBS model: control points as parameters, the stiffness as the
   CHECK(fit.data_energy > exact.data_energy);
   const Nurbs fitted = model.nurbs(fit.estimate);
   CHECK(fitted.generalized_coordinates().size() == 75);
+}
+
+TEST_CASE("the superquadric model: MAP fit of the global parameters with their uncertainty", "[probabilistic_fitting]")
+{
+  using Superquadric = DS::Superquadric_3<K>;
+  using Point_3 = K::Point_3;
+  DS::Superquadric_parameters truth;
+  truth.a1 = 1.2;
+  truth.a2 = 0.8;
+  truth.a3 = 1.6;
+  truth.e1 = 0.5;
+  truth.e2 = 0.8;
+  truth.center = {{1, -2, 0.5}};
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
+  truth.rotation = {{q.w(), q.x(), q.y(), q.z()}};
+  const Superquadric sq(truth);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::normal_distribution<double> noise(0, 0.01);
+  auto sample = [&](std::size_t n) {
+    std::vector<Point_3> pts;
+    for(std::size_t k = 0; k < n; ++k) {
+      const Point_3 p = sq.point(3.14159 * U(rng), 1.5 * U(rng));
+      pts.emplace_back(p.x() + noise(rng), p.y() + noise(rng), p.z() + noise(rng));
+    }
+    return pts;
+  };
+  // the start: the truth perturbed
+  DS::Superquadric_parameters start = truth;
+  start.center = {{1.05, -1.95, 0.45}};
+  start.a1 = 1.1;
+  start.a3 = 1.7;
+  start.e1 = 0.7;
+  start.e2 = 1.0;
+  DS::Map_fit_parameters prm;
+  prm.sensor_noise_variance = 1e-4;
+  prm.prior_weight = 0;
+  const std::vector<Point_3> points = sample(800);
+  const DS::Superquadric_model_3<Superquadric> model(Superquadric(start), points);
+  const DS::Map_fit_result fit = DS::map_fit(model, prm);
+  CHECK(fit.converged);
+  const Superquadric found = model.superquadric(fit.estimate);
+  CHECK(found.parameters().e1 == Approx(0.5).epsilon(0.02));
+  CHECK(found.parameters().e2 == Approx(0.8).epsilon(0.02));
+  CHECK(found.semi_axis(0) == Approx(1.2).epsilon(0.01));
+  CHECK(found.semi_axis(2) == Approx(1.6).epsilon(0.01));
+  CHECK(std::abs(fit.estimate(0) - 1) < 0.01);
+  // the noise is about what the residuals say, and the uncertainty of the squareness is small
+  // but not zero; with four times the points it halves
+  CHECK(fit.residual_variance == Approx(1e-4).epsilon(0.5));
+  const double sd800 = fit.standard_deviations(9);
+  CHECK(sd800 > 0);
+  CHECK(sd800 < 0.02);
+  const DS::Superquadric_model_3<Superquadric> more(Superquadric(start), sample(3200));
+  const DS::Map_fit_result fit4 = DS::map_fit(more, prm);
+  CHECK(fit4.standard_deviations(9) == Approx(sd800 / 2).epsilon(0.25));
+  // a strong prior around the start keeps the fit there
+  DS::Superquadric_model_3<Superquadric> held(Superquadric(start), points);
+  held.set_prior(DS::Gaussian_prior::isotropic(held.initial_parameters(), 1.0));
+  prm.prior_weight = 1e9;
+  const DS::Map_fit_result stiff = DS::map_fit(held, prm);
+  CHECK((stiff.estimate - held.initial_parameters()).cwiseAbs().maxCoeff() < 1e-3);
+  CHECK_THROWS_WITH(DS::Superquadric_model_3<Superquadric>(Superquadric(start), std::vector<Point_3>(5, Point_3(0, 0, 0))),
+                    Catch::Contains("at least 14 points"));
 }
