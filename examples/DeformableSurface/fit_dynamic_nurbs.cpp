@@ -71,13 +71,7 @@ Surface plane_patch(const std::vector<Point>& points, int p, std::size_t n, Eige
     }
   }
   const DS::B_spline_basis basis = DS::B_spline_basis::uniform(p, n, DS::Knot_vector_type::CLAMPED);
-  std::vector<double> greville(n);
-  for(std::size_t i = 0; i < n; ++i) {
-    double s = 0;
-    for(int k = 1; k <= p; ++k)
-      s += basis.knots()[i + std::size_t(k)];
-    greville[i] = s / p;
-  }
+  const std::vector<double> greville = basis.greville_abscissae();
   if(farthest < 0)
     view = -view;
   std::vector<Point> control;

@@ -124,6 +124,23 @@ public:
   bool is_periodic() const { return distinct_ != n_; }
   /// The knots.
   const std::vector<double>& knots() const { return knots_; }
+  /// The Greville abscissae `(t_{i+1} + ... + t_{i+p}) / p` of the functions (`t_i` for degree 0):
+  /// control points `x_i` placed at them reproduce the linear function `x(u) = u` exactly.
+  std::vector<double> greville_abscissae() const
+  {
+    std::vector<double> g(distinct_);
+    for(std::size_t i = 0; i < distinct_; ++i) {
+      if(p_ == 0) {
+        g[i] = knots_[i];
+        continue;
+      }
+      double s = 0;
+      for(int k = 1; k <= p_; ++k)
+        s += knots_[i + std::size_t(k)];
+      g[i] = s / p_;
+    }
+    return g;
+  }
   /// The domain `[t_p, t_n]` (for a periodic basis, one period).
   std::pair<double, double> domain() const { return {knots_[std::size_t(p_)], knots_[n_]}; }
 
@@ -215,6 +232,34 @@ private:
   std::size_t n_ = 0, distinct_ = 0;
 };
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// The control net of a NURBS curve or surface: `n` finite points and as many positive finite weights
+// (none given: all 1). `needs` starts the message on a wrong count ("the basis needs").
+template <class Point>
+void check_control_net(const char* where, const char* needs, std::size_t n, const std::vector<Point>& control,
+                       std::vector<double>& weights)
+{
+  if(control.size() != n)
+    throw_invalid_argument(where, std::string(needs) + " " + std::to_string(n) + " control points (got " +
+                                    std::to_string(control.size()) + ")");
+  if(weights.empty())
+    weights.assign(n, 1.0);
+  if(weights.size() != n)
+    throw_invalid_argument(where, "there must be one weight per control point (" + std::to_string(n) + ", got " +
+                                    std::to_string(weights.size()) + ")");
+  for(std::size_t k = 0; k < n; ++k) {
+    if(!is_finite_point_3(control[k]))
+      throw_invalid_argument(where, "control point " + std::to_string(k) + " is not finite");
+    if(!(std::isfinite(weights[k]) && weights[k] > 0))
+      throw_invalid_argument(where, "weight " + std::to_string(k) + " must be positive and finite");
+  }
+}
+
+} // namespace internal
+/// \endcond
+
 /*!
   \ingroup PkgDeformableSurfaceParametric
 
@@ -258,22 +303,8 @@ public:
                            std::vector<double> weights = std::vector<double>())
     : bu_(std::move(u)), bv_(std::move(v)), control_(std::move(control)), weights_(std::move(weights))
   {
-    constexpr const char* where = "Tensor_product_surface_3";
-    const std::size_t n = bu_.number_of_functions() * bv_.number_of_functions();
-    if(control_.size() != n)
-      internal::throw_invalid_argument(where, "the bases need " + std::to_string(n) + " control points (got " +
-                                                std::to_string(control_.size()) + ")");
-    if(weights_.empty())
-      weights_.assign(n, 1.0);
-    if(weights_.size() != n)
-      internal::throw_invalid_argument(where, "there must be one weight per control point (" + std::to_string(n) +
-                                                ", got " + std::to_string(weights_.size()) + ")");
-    for(std::size_t k = 0; k < n; ++k) {
-      if(!internal::is_finite_point_3(control_[k]))
-        internal::throw_invalid_argument(where, "control point " + std::to_string(k) + " is not finite");
-      if(!(std::isfinite(weights_[k]) && weights_[k] > 0))
-        internal::throw_invalid_argument(where, "weight " + std::to_string(k) + " must be positive and finite");
-    }
+    internal::check_control_net("Tensor_product_surface_3", "the bases need",
+                                bu_.number_of_functions() * bv_.number_of_functions(), control_, weights_);
   }
 
   /// A Bezier patch of degrees `(degree_u, degree_v)` over `[0, 1]^2` with `(degree_u + 1) (degree_v + 1)` control points.
@@ -531,22 +562,7 @@ public:
   B_spline_curve_3(B_spline_basis basis, std::vector<Point_3> control, std::vector<double> weights = std::vector<double>())
     : basis_(std::move(basis)), control_(std::move(control)), weights_(std::move(weights))
   {
-    constexpr const char* where = "B_spline_curve_3";
-    const std::size_t n = basis_.number_of_functions();
-    if(control_.size() != n)
-      internal::throw_invalid_argument(where, "the basis needs " + std::to_string(n) + " control points (got " +
-                                                std::to_string(control_.size()) + ")");
-    if(weights_.empty())
-      weights_.assign(n, 1.0);
-    if(weights_.size() != n)
-      internal::throw_invalid_argument(where, "there must be one weight per control point (" + std::to_string(n) +
-                                                ", got " + std::to_string(weights_.size()) + ")");
-    for(std::size_t k = 0; k < n; ++k) {
-      if(!internal::is_finite_point_3(control_[k]))
-        internal::throw_invalid_argument(where, "control point " + std::to_string(k) + " is not finite");
-      if(!(std::isfinite(weights_[k]) && weights_[k] > 0))
-        internal::throw_invalid_argument(where, "weight " + std::to_string(k) + " must be positive and finite");
-    }
+    internal::check_control_net("B_spline_curve_3", "the basis needs", basis_.number_of_functions(), control_, weights_);
   }
 
   /*!

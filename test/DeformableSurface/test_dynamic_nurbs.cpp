@@ -30,13 +30,7 @@ Surface flat_patch(int p, std::size_t n, double x0 = 0)
   std::vector<Point> control;
   const Basis b = Basis::uniform(p, n, DS::Knot_vector_type::CLAMPED);
   // the Greville abscissae make the patch the identity map (x, y) = (u, v)
-  std::vector<double> g(n);
-  for(std::size_t i = 0; i < n; ++i) {
-    double s = 0;
-    for(int k = 1; k <= p; ++k)
-      s += b.knots()[i + std::size_t(k)];
-    g[i] = s / p;
-  }
+  const std::vector<double> g = b.greville_abscissae();
   for(std::size_t j = 0; j < n; ++j)
     for(std::size_t i = 0; i < n; ++i)
       control.emplace_back(x0 + g[i], g[j], 0);

@@ -538,3 +538,21 @@ TEST_CASE("NURBS curves and constructions: bad input", "[tensor_product_surface]
   // a periodic curve with itself is fine (the same basis)
   CHECK(DS::make_ruled_surface(periodic, periodic).is_periodic_u());
 }
+
+TEST_CASE("Greville abscissae: control values at them reproduce the linear function", "[tensor_product_surface]")
+{
+  for(const Basis& b : {Basis::uniform(3, 7, DS::Knot_vector_type::CLAMPED), Basis(2, {0, 0, 0, 0.2, 0.7, 0.7, 1, 1, 1}),
+                        Basis::uniform(1, 4, DS::Knot_vector_type::OPEN)}) {
+    const std::vector<double> g = b.greville_abscissae();
+    REQUIRE(g.size() == b.number_of_functions());
+    const auto dom = b.domain();
+    for(double u = dom.first; u <= dom.second; u += 0.05 * (dom.second - dom.first)) {
+      Eigen::MatrixXd values;
+      const std::size_t first = b.evaluate(u, 0, values);
+      double x = 0;
+      for(Eigen::Index j = 0; j < values.cols(); ++j)
+        x += values(0, j) * g[first + std::size_t(j)];
+      CHECK(x == Approx(u).margin(1e-13));
+    }
+  }
+}
