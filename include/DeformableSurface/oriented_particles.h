@@ -64,10 +64,7 @@ public:
     constexpr const char* where = "Lennard_jones_potential";
     internal::check_positive(A, where, "A");
     internal::check_positive(B, where, "B");
-    internal::check_positive(m, where, "m");
-    if(!(std::isfinite(n) && n > m))
-      internal::throw_invalid_argument(where, "the repulsion exponent n must exceed the attraction exponent m (got n = " +
-                                                std::to_string(n) + ", m = " + std::to_string(m) + ")");
+    check_exponents(n, m);
     r0_ = std::pow(n_ * B_ / (m_ * A_), 1.0 / (n_ - m_));
   }
 
@@ -84,10 +81,7 @@ public:
     constexpr const char* where = "Lennard_jones_potential";
     internal::check_positive(spacing, where, "spacing");
     internal::check_positive(depth, where, "depth");
-    internal::check_positive(m, where, "m");
-    if(!(std::isfinite(n) && n > m))
-      internal::throw_invalid_argument(where, "the repulsion exponent n must exceed the attraction exponent m (got n = " +
-                                                std::to_string(n) + ", m = " + std::to_string(m) + ")");
+    check_exponents(n, m);
     const double B = depth * m * std::pow(spacing, n) / (n - m);
     const double A = depth * n * std::pow(spacing, m) / (n - m);
     return Lennard_jones_potential(A, B, n, m);
@@ -114,6 +108,15 @@ public:
   double m() const { return m_; }   ///< the attraction exponent
 
 private:
+  static void check_exponents(double n, double m)
+  {
+    constexpr const char* where = "Lennard_jones_potential";
+    internal::check_positive(m, where, "m");
+    if(!(std::isfinite(n) && n > m))
+      internal::throw_invalid_argument(where, "the repulsion exponent n must exceed the attraction exponent m (got n = " +
+                                                std::to_string(n) + ", m = " + std::to_string(m) + ")");
+  }
+
   double A_, B_, n_, m_, r0_ = 1;
 };
 
