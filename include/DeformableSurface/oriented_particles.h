@@ -6,6 +6,7 @@
 /// Oriented particle systems: particle-based deformable surfaces (Szeliski and Tonnesen).
 
 #include <DeformableSurface/internal/checks.h>
+#include <DeformableSurface/internal/eigen_conversions.h>
 #include <DeformableSurface/internal/parallel.h>
 #include <DeformableSurface/internal/spatial_hash.h>
 #include <DeformableSurface/internal/union_find.h>
@@ -498,7 +499,7 @@ public:
   */
   size_type add_particle(const Point_3& p, const Vector_3& n)
   {
-    const Eigen::Vector3d x = to_eigen(p), m = to_eigen(n);
+    const Eigen::Vector3d x = internal::to_eigen(p), m = internal::to_eigen(n);
     check_particle(x, m, "add_particle");
     x_.push_back(x);
     v_.push_back(Eigen::Vector3d::Zero());
@@ -534,8 +535,8 @@ public:
     for(const auto& item : points) {
       Eigen::Vector3d m(0, 0, 1);
       if constexpr(CGAL_NP::has_normal_map())
-        m = to_eigen(get(CGAL_NP::get_normal_map(points, np), item));
-      in.emplace_back(to_eigen(get(point_map, item)), m);
+        m = internal::to_eigen(get(CGAL_NP::get_normal_map(points, np), item));
+      in.emplace_back(internal::to_eigen(get(point_map, item)), m);
       check_particle(in.back().first, in.back().second, "add_particles");
     }
     for(const auto& pn : in)
@@ -557,13 +558,13 @@ public:
   /// `d = R_i^T (q - p_i)`: `q` in the local frame of particle `i`.
   Vector_3 local_coordinates(size_type i, const Point_3& q) const
   {
-    return to_vector(q_[i].conjugate() * (to_eigen(q) - x_[i]));
+    return to_vector(q_[i].conjugate() * (internal::to_eigen(q) - x_[i]));
   }
   /// Moves particle `i` to `p` (its velocity is kept). \throws std::invalid_argument if `p` is not finite.
   void set_position(size_type i, const Point_3& p)
   {
     check_index(i, x_.size(), "set_position", "particle");
-    const Eigen::Vector3d x = to_eigen(p);
+    const Eigen::Vector3d x = internal::to_eigen(p);
     check_particle(x, Eigen::Vector3d::UnitZ(), "set_position");
     x_[i] = x;
   }
@@ -571,7 +572,7 @@ public:
   void set_normal(size_type i, const Vector_3& n)
   {
     check_index(i, x_.size(), "set_normal", "particle");
-    const Eigen::Vector3d m = to_eigen(n);
+    const Eigen::Vector3d m = internal::to_eigen(n);
     check_particle(x_[i], m, "set_normal");
     q_[i] = Eigen::Quaterniond::FromTwoVectors(normal_of(i), m.normalized()) * q_[i];
     q_[i].normalize();
@@ -629,7 +630,7 @@ public:
       internal::throw_invalid_argument("Oriented_particle_system_3::set_data", "the iso-value is not finite");
     points_ = nullptr;
     scalar_value_ = [field](const Point_3& p) { return CGAL::to_double(field.value(p)); };
-    scalar_gradient_ = [field](const Point_3& p) { return to_eigen(field.gradient(p)); };
+    scalar_gradient_ = [field](const Point_3& p) { return internal::to_eigen(field.gradient(p)); };
     iso_ = CGAL::to_double(iso);
   }
 
@@ -655,7 +656,7 @@ public:
     if(!internal::is_finite_point_3(anchor))
       internal::throw_invalid_argument(where, "the anchor is not finite");
     internal::check_positive(stiffness, where, "stiffness");
-    springs_.push_back(Spring{i, to_eigen(anchor), CGAL::to_double(stiffness)});
+    springs_.push_back(Spring{i, internal::to_eigen(anchor), CGAL::to_double(stiffness)});
     return springs_.size() - 1;
   }
   /// Moves the anchor of spring `s`. \throws std::invalid_argument if `anchor` is not finite.
@@ -664,7 +665,7 @@ public:
     check_index(s, springs_.size(), "set_spring_anchor", "spring");
     if(!internal::is_finite_point_3(anchor))
       internal::throw_invalid_argument("Oriented_particle_system_3::set_spring_anchor", "the anchor is not finite");
-    springs_[s].anchor = to_eigen(anchor);
+    springs_[s].anchor = internal::to_eigen(anchor);
   }
   /// The particle of spring `s` (`number_of_particles()` or more when it was removed).
   size_type spring_particle(size_type s) const { return springs_[s].particle; }
@@ -683,7 +684,7 @@ public:
       internal::throw_invalid_argument(where, "an end of the tool is not finite");
     internal::check_positive(radius, where, "radius");
     internal::check_positive(stiffness, where, "stiffness");
-    tools_.push_back(Tool{to_eigen(a), to_eigen(b), CGAL::to_double(radius), CGAL::to_double(stiffness)});
+    tools_.push_back(Tool{internal::to_eigen(a), internal::to_eigen(b), CGAL::to_double(radius), CGAL::to_double(stiffness)});
     return tools_.size() - 1;
   }
   /// Moves tool `t` to the segment `[a, b]`. \throws std::invalid_argument if a point is not finite.
@@ -692,8 +693,8 @@ public:
     check_index(t, tools_.size(), "move_tool", "tool");
     if(!internal::is_finite_point_3(a) || !internal::is_finite_point_3(b))
       internal::throw_invalid_argument("Oriented_particle_system_3::move_tool", "an end of the tool is not finite");
-    tools_[t].a = to_eigen(a);
-    tools_[t].b = to_eigen(b);
+    tools_[t].a = internal::to_eigen(a);
+    tools_[t].b = internal::to_eigen(b);
   }
   /// Removes every tool.
   void clear_tools() { tools_.clear(); }
@@ -1150,14 +1151,6 @@ private:
   };
 
   static constexpr size_type none() { return (std::numeric_limits<size_type>::max)(); }
-  static Eigen::Vector3d to_eigen(const Point_3& p)
-  {
-    return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
-  static Eigen::Vector3d to_eigen(const Vector_3& p)
-  {
-    return Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
   static Point_3 to_point(const Eigen::Vector3d& x) { return Point_3(x.x(), x.y(), x.z()); }
   static Vector_3 to_vector(const Eigen::Vector3d& x) { return Vector_3(x.x(), x.y(), x.z()); }
   Eigen::Vector3d normal_of(size_type i) const { return q_[i] * Eigen::Vector3d::UnitZ(); }
@@ -1297,7 +1290,7 @@ private:
       if(points_ != nullptr && (kD > 0 || kDn > 0)) {
         const Point_3 pp = to_point(p);
         const auto plane = points_->tangent_plane(pp);
-        const Eigen::Vector3d c = to_eigen(plane.centroid), m = to_eigen(plane.normal);
+        const Eigen::Vector3d c = internal::to_eigen(plane.centroid), m = internal::to_eigen(plane.normal);
         if(m.squaredNorm() > 0) {
           const double s = (p - c).dot(m);
           ei += 0.5 * kD * s * s;
@@ -1306,7 +1299,7 @@ private:
           ei += 0.5 * kDn * (1 - nm * nm);
           gi -= kDn * nm * m;
         }
-        const Eigen::Vector3d a = to_eigen(points_->point(points_->nearest_point(pp)));
+        const Eigen::Vector3d a = internal::to_eigen(points_->point(points_->nearest_point(pp)));
         const double da = (a - p).norm(), tol = 0.5 * h_;
         if(da > tol) {
           ei += 0.5 * kD * (da - tol) * (da - tol);
@@ -1341,7 +1334,7 @@ private:
         }
       }
       if(external_)
-        fi += to_eigen(external_(i, to_point(p), to_vector(ni)));
+        fi += internal::to_eigen(external_(i, to_point(p), to_vector(ni)));
       f[i] = fi;
       g[i] = gi;
       e[i] = ei;
@@ -1362,12 +1355,12 @@ private:
   {
     if(points_ != nullptr) {
       const auto plane = points_->tangent_plane(to_point(c));
-      const Eigen::Vector3d o = to_eigen(plane.centroid), nm = to_eigen(plane.normal);
+      const Eigen::Vector3d o = internal::to_eigen(plane.centroid), nm = internal::to_eigen(plane.normal);
       if(nm.squaredNorm() > 0) {
         c -= (c - o).dot(nm) * nm;
         m = nm;
       }
-      const Eigen::Vector3d a = to_eigen(points_->point(points_->nearest_point(to_point(c))));
+      const Eigen::Vector3d a = internal::to_eigen(points_->point(points_->nearest_point(to_point(c))));
       return (a - c).norm() <= 0.5 * h_;
     }
     for(int it = 0; it < 3; ++it) {
