@@ -241,6 +241,15 @@ public:
         \cgalParamType{`unsigned int`}
         \cgalParamDefault{1}
       \cgalParamNEnd
+      \cgalParamNBegin{keep_connectivity}
+        \cgalParamDescription{whether the relaxation of step 4 only smooths tangentially (no split,
+          collapse or flip), so that the vertices and faces keep their identity from step to step
+          while the topology does not change (a re-extraction makes a new mesh, relaxed as usual),
+          and `run()` neither recovers sharp edges nor refines: for a surface that moves without
+          growing or shrinking much, as in tracking}
+        \cgalParamType{`bool`}
+        \cgalParamDefault{`false`}
+      \cgalParamNEnd
       \cgalParamNBegin{semi_implicit}
         \cgalParamDescription{whether the curvature term is integrated implicitly (needs a speed with
           `terms()`, whose `curvature_weight` is not negative)}
@@ -301,6 +310,7 @@ public:
     max_iterations_ = std::size_t(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 10000u));
     topology_ = bool(choose_parameter(get_parameter(np, internal_np::topology_changes), true));
     smoothing_ = unsigned(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_relaxation_steps), 1u));
+    keep_connectivity_ = bool(choose_parameter(get_parameter(np, internal_np::keep_connectivity), false));
     semi_implicit_ = bool(choose_parameter(get_parameter(np, internal_np::semi_implicit), false));
     if(semi_implicit_ && !internal::Has_speed_terms<SpeedFunction, Front>::value)
       internal::throw_invalid_argument(where_, "parameter 'semi_implicit' needs a speed with terms() (its curvature weight)");
@@ -392,7 +402,7 @@ public:
     // relaxed again (with the faces around the vertices that moved by a fiftieth at least): a
     // surface that has reached the data in most places only relaxes its moving fronts
     if(!changed && max_drift >= 0.2 * h_)
-      surface_.relax(smoothing_, 0.02 * h_);
+      surface_.relax(smoothing_, 0.02 * h_, !keep_connectivity_);
     surface_.remove_specks();
     if(faces(tm_).empty())
       vanished_ = true;
@@ -403,8 +413,8 @@ public:
   /*!
     Runs `step()` until the surface is stationary or vanishes, `number_of_iterations` steps are
     done, or the visitor (a model of `Visitor`) returns `false`, then recovers the sharp edges
-    (unless `sharpness_angle` is 0) and refines the mesh where it does not fit the data (`refine()`
-    with `number_of_refinement_levels`), unless the visitor stopped the run. The visitor is called after
+    (unless `sharpness_angle` is 0 or `keep_connectivity` is set) and refines the mesh where it does not fit the data (`refine()`
+    with `number_of_refinement_levels`, unless `keep_connectivity` is set), unless the visitor stopped the run. The visitor is called after
     every step (`energy` is the front change), its `on_topology_change()` hook, when it has one,
     after every merge or split, and its `on_finish()` hook on the final mesh.
   */
@@ -427,7 +437,7 @@ public:
       if(!go_on)
         break;
     }
-    if(!cancelled && !vanished_ && sharpness_ > 0 && !faces(tm_).empty()) {
+    if(!cancelled && !vanished_ && !keep_connectivity_ && sharpness_ > 0 && !faces(tm_).empty()) {
       auto sharp = get(CGAL::dynamic_edge_property_t<bool>(), tm_);
       for(auto e : edges(tm_))
         put(sharp, e, false);
@@ -437,7 +447,7 @@ public:
         if(get(sharp, e))
           sharp_pairs_.emplace_back(source(halfedge(e, tm_), tm_), target(halfedge(e, tm_), tm_));
     }
-    if(!cancelled && !vanished_ && levels_ > 0 && !faces(tm_).empty())
+    if(!cancelled && !vanished_ && !keep_connectivity_ && levels_ > 0 && !faces(tm_).empty())
       refine(levels_);
     sharp_edges_ = sharp_pairs_.size();
     internal::visit_finish(visitor, step_report(first, converged_ ? "converged" : (vanished_ ? "vanished" : "stopped")));
@@ -1018,7 +1028,7 @@ private:
   // the sharp edges recovered at the end of run() (kept by refine(); a step forgets them)
   std::vector<std::pair<vertex_descriptor, vertex_descriptor> > sharp_pairs_;
   std::size_t max_iterations_ = 10000;
-  bool topology_ = true, semi_implicit_ = false;
+  bool topology_ = true, semi_implicit_ = false, keep_connectivity_ = false;
   unsigned smoothing_ = 1;
 
   std::vector<double> moves_; // how far each vertex moves in this step

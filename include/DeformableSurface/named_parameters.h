@@ -77,6 +77,12 @@ CGAL_DS_NAMED_PARAMETER_TAG(constraint_weight_t, constraint_weight)
 CGAL_DS_NAMED_PARAMETER_TAG(link_weight_t, link_weight)
 CGAL_DS_NAMED_PARAMETER_TAG(number_of_particles_t, number_of_particles)
 CGAL_DS_NAMED_PARAMETER_TAG(particle_output_t, particle_output)
+CGAL_DS_NAMED_PARAMETER_TAG(keep_connectivity_t, keep_connectivity)
+CGAL_DS_NAMED_PARAMETER_TAG(motion_prediction_t, motion_prediction)
+CGAL_DS_NAMED_PARAMETER_TAG(colour_sigma_t, colour_sigma)
+CGAL_DS_NAMED_PARAMETER_TAG(number_of_resolution_levels_t, number_of_resolution_levels)
+CGAL_DS_NAMED_PARAMETER_TAG(evolution_time_t, evolution_time)
+CGAL_DS_NAMED_PARAMETER_TAG(thickness_t, thickness)
 #undef CGAL_DS_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -127,6 +133,11 @@ CGAL_DS_NAMED_PARAMETER_TAG(particle_output_t, particle_output)
   | `boundary_constraint(b)`, `region_of_interest_distance(d)` | whether the border of an open surface stays; the distance from the handle beyond which nothing moves | `Rubber_sweeper_deformation_3`, `deform_by_rubber_sweeper()` |
   | `constraint_weight(w)`, `link_weight(w)` | the weights of the fixed and handle positions and rotations, and of the links between parts | `Assembly_deformation_3` |
   | `number_of_particles(n)`, `particle_output(out)` | about how many particles cover the data (it sets their spacing); where the fitted particles go | `fit_oriented_particles()` |
+  | `keep_connectivity(b)` | whether the relaxation only smooths tangentially (no split, collapse or flip), so that the vertices keep their identity while the topology does not change | `Intelligent_flow_3`, `Surface_tracker_3` |
+  | `motion_prediction(b)` | whether each frame starts from the previous surface moved by the motion of the frames before | `Surface_tracker_3` |
+  | `colour_sigma(s)`, `number_of_resolution_levels(n)` | the colour deviation at which two views stop agreeing; the levels of a coarse-to-fine reconstruction | `Multi_view_reconstruction_3` |
+  | `evolution_time(t)` | how long a flow runs (its time, not its steps) | `deform_by_scalar_field()` |
+  | `thickness(t)` | how thick an inflated sketch is, relative to its width | `inflate_sketch()` |
 */
 namespace parameters {
 
@@ -218,6 +229,12 @@ CGAL_DS_NAMED_PARAMETER(constraint_weight_t, constraint_weight)
 CGAL_DS_NAMED_PARAMETER(link_weight_t, link_weight)
 CGAL_DS_NAMED_PARAMETER(number_of_particles_t, number_of_particles)
 CGAL_DS_NAMED_PARAMETER(particle_output_t, particle_output)
+CGAL_DS_NAMED_PARAMETER(keep_connectivity_t, keep_connectivity)
+CGAL_DS_NAMED_PARAMETER(motion_prediction_t, motion_prediction)
+CGAL_DS_NAMED_PARAMETER(colour_sigma_t, colour_sigma)
+CGAL_DS_NAMED_PARAMETER(number_of_resolution_levels_t, number_of_resolution_levels)
+CGAL_DS_NAMED_PARAMETER(evolution_time_t, evolution_time)
+CGAL_DS_NAMED_PARAMETER(thickness_t, thickness)
 /// \endcond
 
 } // namespace parameters

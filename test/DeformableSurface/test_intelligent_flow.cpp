@@ -9,15 +9,15 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
-#include <algorithm>
-#include <functional>
-
 #include "test_helpers.h"
 #include "test_shapes.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
-#include <string>
+#include <functional>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace DS = CGAL::Deformable_surface;
@@ -193,6 +193,48 @@ TEST_CASE("a seed in a solid-torus image ends as one genus-1 surface", "[intelli
   const Flow_result f = flow_on_image(m, ds_test::shape_image<K>(sdf, 48), sdf);
   check_surface(f, 1, 1);
   CHECK(f.status.merges >= 1);
+}
+
+TEST_CASE("keep_connectivity: a sphere moving onto a shifted ball keeps its vertices and faces", "[intelligent_flow]")
+{
+  const auto sdf = ds_test::ball_sdf(17, 16, 16, 8);
+  const Image image = ds_test::shape_image<K>(sdf, 32);
+  for(const bool keep : {true, false}) {
+    INFO("keep_connectivity: " << keep);
+    Mesh m;
+    DS::add_seed_sphere(m, P3(16, 16, 16), 7, 1.2);
+    const std::vector<Mesh::Vertex_index> vs(m.vertices().begin(), m.vertices().end());
+    const std::vector<Mesh::Face_index> fs(m.faces().begin(), m.faces().end());
+    std::vector<std::array<Mesh::Vertex_index, 3> > corners;
+    for(auto f : m.faces()) {
+      auto h = m.halfedge(f);
+      corners.push_back({m.target(h), m.target(m.next(h)), m.source(h)});
+    }
+    const DS::Intelligent_flow_status s =
+      DS::evolve_surface(m, image_speed(image), DSP::keep_connectivity(keep, DSP::domain(image.bbox())));
+    CHECK(s.converged);
+    double worst = 0;
+    for(auto v : m.vertices())
+      worst = (std::max)(worst, std::abs(sdf(m.point(v).x(), m.point(v).y(), m.point(v).z())));
+    CHECK(worst < 0.5);
+    const std::vector<Mesh::Vertex_index> after(m.vertices().begin(), m.vertices().end());
+    const std::vector<Mesh::Face_index> faces_after(m.faces().begin(), m.faces().end());
+    if(keep) {
+      CHECK(after == vs);
+      CHECK(faces_after == fs);
+      std::size_t i = 0;
+      bool same = true;
+      for(auto f : m.faces()) {
+        auto h = m.halfedge(f);
+        same = same && corners[i++] == std::array<Mesh::Vertex_index, 3>{m.target(h), m.target(m.next(h)), m.source(h)};
+      }
+      CHECK(same);
+      CHECK(s.sharp_edges == 0);
+    } else {
+      // the relaxation remeshes the part that grew
+      CHECK(after != vs);
+    }
+  }
 }
 
 TEST_CASE("a seed in a cube image ends as a cube with sharp edges", "[intelligent_flow]")

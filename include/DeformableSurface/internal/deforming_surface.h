@@ -708,8 +708,9 @@ public:
   //
   // With a positive `threshold`, only the faces around the vertices that moved by `threshold`
   // since they were last relaxed (their drift) and the faces of the edges shorter than the
-  // relaxation's minimum are relaxed; with 0, the whole mesh.
-  Relaxation_report relax(unsigned smoothing, double threshold = 0)
+  // relaxation's minimum are relaxed; with 0, the whole mesh. Without `remesh`, the connectivity
+  // stays (no split, collapse or flip: the tangential smoothing only).
+  Relaxation_report relax(unsigned smoothing, double threshold = 0, bool remesh = true)
   {
     if(faces(tm_).empty())
       return Relaxation_report();
@@ -756,8 +757,9 @@ public:
       put(vpm_, v, get(vpm_, v) + bulge * n);
       put(normals, v, n);
     };
-    const Relaxation_report report =
-      relax_mesh_region(tm_, region,
+    const Relaxation_report report = !remesh
+      ? relax_mesh_region(tm_, region, CGAL::parameters::number_of_relaxation_steps(smoothing).do_flip(false))
+      : relax_mesh_region(tm_, region,
                       parameters::maximum_edge_length(4.0 / 3.0 * h_,
                       parameters::minimum_edge_length(min_edge_ratio * h_,
                       parameters::maximum_length_after_collapse(2.0 * h_,
