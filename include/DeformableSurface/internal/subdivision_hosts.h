@@ -167,7 +167,8 @@ void ptq_1step(Mesh& m, VPM vpm, Mask& mask, EdgeTags& tags, SplitObserver& obse
   namespace SI = CGAL::Subdivision_method_3::internal;
   using Point = typename boost::property_traits<VPM>::value_type;
   const Step_elements<Mesh> before(m);
-  const auto &verts = before.vertices_, &es = before.edges_;
+  const auto& verts = before.vertices_;
+  const auto& es = before.edges_;
   const auto& fs = before.faces_;
   SI::call_reserve(m, verts.size() + es.size(), 2 * 2 * es.size(), 4 * es.size() / 2);
 
@@ -198,7 +199,8 @@ void pqq_1step(Mesh& m, VPM vpm, Mask& mask, EdgeTags& tags, SplitObserver& obse
   namespace SI = CGAL::Subdivision_method_3::internal;
   using Point = typename boost::property_traits<VPM>::value_type;
   const Step_elements<Mesh> before(m);
-  const auto &verts = before.vertices_, &es = before.edges_;
+  const auto& verts = before.vertices_;
+  const auto& es = before.edges_;
   const auto& fs = before.faces_;
   SI::call_reserve(m, verts.size() + es.size() + fs.size(), 4 * 2 * es.size(), 4 * es.size() / 2);
 
