@@ -62,6 +62,11 @@ inline Gray_image read_pgm(const std::string& path, const std::string& bytes)
   im.width = next_number();
   im.height = next_number();
   const std::size_t maxval = next_number();
+  // every pixel takes a byte at least (two characters in P2): a size the file cannot hold is
+  // corrupt, not a reason to allocate it
+  if(double(im.width) * double(im.height) > double(bytes.size()))
+    throw std::runtime_error("'" + path + "' is truncated (" + std::to_string(im.width) + " x " +
+                             std::to_string(im.height) + " pixels in " + std::to_string(bytes.size()) + " bytes)");
   const std::size_t n = im.width * im.height;
   im.pixels.resize(n);
   if(magic == "P2") {
@@ -98,6 +103,8 @@ inline Gray_image read_png(const std::string& path, const std::string& bytes)
       throw bad("truncated PNG chunk");
     const unsigned char* body = data + pos + 8;
     if(type == "IHDR") {
+      if(length != 13)
+        throw bad("corrupt PNG header chunk");
       width = be32(body);
       height = be32(body + 4);
       depth = body[8];
@@ -114,6 +121,11 @@ inline Gray_image read_png(const std::string& path, const std::string& bytes)
   if(width == 0 || height == 0 || channels == 0 || depth != 8 || interlace != 0)
     throw bad("only non-interlaced 8-bit gray, gray+alpha, RGB or RGBA PNG files are read");
   const std::size_t stride = std::size_t(width) * std::size_t(channels);
+  // zlib expands its data by 1032 times at most: a larger image than that is corrupt, and is not
+  // allocated
+  if((double(stride) + 1) * double(height) > 1032.0 * double(idat.size()) + 64)
+    throw bad("corrupt PNG image data (" + std::to_string(width) + " x " + std::to_string(height) +
+              " pixels in " + std::to_string(idat.size()) + " compressed bytes)");
   std::vector<unsigned char> raw((stride + 1) * height);
   uLongf raw_size = uLongf(raw.size());
   if(uncompress(raw.data(), &raw_size, reinterpret_cast<const Bytef*>(idat.data()), uLong(idat.size())) != Z_OK ||
