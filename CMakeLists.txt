@@ -8,6 +8,8 @@ option(DS_BUILD_EXAMPLES "Build the examples into bin/" ON)
 option(DS_BUILD_TESTS "Build the Catch2 test suite (ctest)" ON)
 option(DS_BUILD_BENCHMARKS "Build the benchmarks into bin/" OFF)
 option(DS_BUILD_DOC "Add a 'doc' target that runs doxygen (warnings are errors)" ON)
+option(DS_SANITIZE "Build at -O1 under AddressSanitizer and UndefinedBehaviorSanitizer (any error aborts)" OFF)
+option(DS_FUZZ "Build the libFuzzer targets only (clang; see scripts/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -17,6 +19,14 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 # CGAL warns when it is compiled in Release without this; we want Release everywhere.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+
+if(DS_SANITIZE)
+  # after the build type's -O3, so that -O1 wins; line tables for the reports; the undefined
+  # behaviour checks stop the program through UBSAN_OPTIONS=halt_on_error=1 (scripts/test.sh), which
+  # leaves them recoverable so that a suppression file can name the dependencies' own
+  add_compile_options(-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_program(DS_CCACHE ccache)
 if(DS_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -62,6 +72,11 @@ endfunction()
 # Where the examples, tests and benchmarks find CGAL's sample data by default.
 set(DS_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" CACHE PATH "CGAL sample data (extracted by scripts/setup.sh)")
 
+if(DS_FUZZ)
+  # the fuzz targets alone, into fuzz/
+  add_subdirectory(test/DeformableSurface/fuzz)
+  return()
+endif()
 if(DS_BUILD_EXAMPLES)
   add_subdirectory(examples/DeformableSurface)
 endif()

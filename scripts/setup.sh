@@ -3,8 +3,11 @@
 # CGAL's sample data into data/, and builds Release into build/ (examples in build/bin/, tests
 # runnable by ctest in build/). Idempotent: a second run installs nothing and rebuilds only what changed.
 #
-# Environment: DS_CMAKE_ARGS  extra arguments for the CMake configuration
-#              DS_JOBS        parallel build jobs (default 2)
+#   scripts/setup.sh [--no-build]   (--no-build: the packages and the data only)
+#
+# Environment: DS_CMAKE_ARGS       extra arguments for the CMake configuration
+#              DS_JOBS             parallel build jobs (default 2)
+#              DS_EXTRA_PACKAGES   more Debian packages to install (scripts/fuzz.sh: clang)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
@@ -15,6 +18,8 @@ packages=(
   catch2 doxygen
   python3-matplotlib python3-numpy python3-skimage
 )
+# shellcheck disable=SC2206
+packages+=(${DS_EXTRA_PACKAGES:-})
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
@@ -42,6 +47,8 @@ for picture in coins astronaut camera; do
     cp "$src" "data/images/$picture.png"
   fi
 done
+
+[ "${1:-}" = "--no-build" ] && exit 0
 
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.ccache}
 # shellcheck disable=SC2086

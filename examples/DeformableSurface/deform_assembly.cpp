@@ -13,6 +13,7 @@
 // end lifted and turned. An input file is read as a polygon soup (non-manifold edges and vertices
 // are split into sheets by CGAL's orient_polygon_soup; the coincident vertices are welded back).
 // Writes the deformed assembly as one polygon soup, the coincident vertices shared.
+#include "example_clouds.h"
 #include "example_images.h"
 #include "example_support.h"
 
@@ -137,7 +138,7 @@ int main(int argc, char** argv)
       const std::string input = cl.positional(0, "");
       std::vector<Point> points;
       std::vector<std::vector<std::size_t> > polygons;
-      if(!CGAL::IO::read_polygon_soup(input, points, polygons) || polygons.empty())
+      if(!ds_example::read_soup(input, points, polygons) || polygons.empty())
         throw std::runtime_error("cannot read a polygon soup from '" + input + "'");
       PMP::orient_polygon_soup(points, polygons); // splits non-manifold edges and vertices into sheets
       Mesh m;

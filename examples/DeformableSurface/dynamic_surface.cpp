@@ -12,6 +12,7 @@
 // spring pulls the limit surface and the control points move. --trace writes "time displacement"
 // per step (the distance of the pulled point from its rest position). Writes the settled mesh
 // (with --subdivision: its limit surface). Default: CGAL's cactus.
+#include "example_clouds.h"
 #include "example_support.h"
 
 #include <DeformableSurface/dynamic_subdivision_surface.h>
@@ -82,7 +83,7 @@ int main(int argc, char** argv)
       throw std::invalid_argument("--subdivision must be between 0 and 5");
 
     Mesh mesh;
-    if(!CGAL::IO::read_polygon_mesh(input, mesh) || mesh.is_empty())
+    if(!ds_example::read_mesh(input, mesh) || mesh.is_empty())
       throw std::runtime_error("cannot read a mesh from '" + input + "'");
     std::cerr << "read " << input << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n";
 

@@ -4,7 +4,9 @@
 
 #include "example_support.h"
 
+#include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/IO/read_points.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/number_type_config.h>
@@ -15,12 +17,116 @@
 #include <cstddef>
 #include <fstream>
 #include <iterator>
+#include <new>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace ds_example {
+
+namespace detail {
+
+// Whether an ASCII OFF file's counts fit in the file: CGAL 5.5's OFF reader allocates the counts
+// of vertices and faces, and each face's size, before it reads them (a corrupt count of 10^12
+// asks for terabytes, a negative face size is converted to a huge one). The reader works line by
+// line (a vertex or a face per line), and so does this scan; a binary OFF is left to the reader.
+inline bool plausible_off(const std::string& bytes)
+{
+  std::istringstream in(bytes);
+  std::vector<std::string> lines;
+  for(std::string line; std::getline(in, line);) {
+    const std::size_t hash = line.find('#');
+    if(hash != std::string::npos)
+      line.erase(hash);
+    if(line.find_first_not_of(" \t\r") != std::string::npos)
+      lines.push_back(line);
+  }
+  if(lines.empty())
+    return false;
+  std::istringstream header(lines[0]);
+  std::string keyword;
+  header >> keyword;
+  if(keyword.find("OFF") == std::string::npos)
+    return true; // not an OFF header: the reader decides
+  std::string word;
+  std::size_t first = 1;
+  std::vector<double> counts;
+  for(double x; header >> word;) {
+    if(word == "BINARY")
+      return true;
+    std::istringstream number(word);
+    if(number >> x)
+      counts.push_back(x);
+  }
+  if(counts.empty() && lines.size() > 1) {
+    std::istringstream next(lines[1]);
+    for(double x; next >> x;)
+      counts.push_back(x);
+    first = 2;
+  }
+  const double size = double(bytes.size());
+  // a vertex takes a few bytes at least, a face of k corners 2 k
+  if(counts.size() < 2 || !(counts[0] >= 0 && counts[0] <= size / 2) || !(counts[1] >= 0 && counts[1] <= size / 2))
+    return false;
+  const std::size_t nv = std::size_t(counts[0]), nf = std::size_t(counts[1]);
+  for(std::size_t f = 0; f < nf && first + nv + f < lines.size(); ++f) {
+    std::istringstream face(lines[first + nv + f]);
+    double k = 0;
+    if(face >> k && !(k >= 0 && k <= size / 2))
+      return false;
+  }
+  return true;
+}
+
+// false for an OFF file that plausible_off() rejects, or a file that cannot be opened
+inline bool readable(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if(!in)
+    return false;
+  if(extension(path) != "off")
+    return true;
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return plausible_off(bytes);
+}
+
+} // namespace detail
+
+// Reads a polygon mesh (any format of CGAL::IO::read_polygon_mesh) into `mesh`, false when it
+// cannot. Unlike CGAL's reader alone, an OFF file whose counts do not fit in it is rejected before
+// anything is allocated, and the reader's std::length_error or std::bad_alloc on a corrupt file is
+// a failure to read, not an exception.
+template <class Mesh>
+bool read_mesh(const std::string& path, Mesh& mesh)
+{
+  if(!detail::readable(path))
+    return false;
+  try {
+    return CGAL::IO::read_polygon_mesh(path, mesh);
+  } catch(const std::length_error&) {
+  } catch(const std::bad_alloc&) {
+  }
+  CGAL::clear(mesh);
+  return false;
+}
+
+// Reads a polygon soup (CGAL::IO::read_polygon_soup) with the checks of read_mesh().
+template <class PointRange, class PolygonRange>
+bool read_soup(const std::string& path, PointRange& points, PolygonRange& polygons)
+{
+  if(!detail::readable(path))
+    return false;
+  try {
+    return CGAL::IO::read_polygon_soup(path, points, polygons);
+  } catch(const std::length_error&) {
+  } catch(const std::bad_alloc&) {
+  }
+  points.clear();
+  polygons.clear();
+  return false;
+}
 
 // n points spread evenly on the sphere of radius r centred at c (a Fibonacci spiral)
 template <class Point>
@@ -97,7 +203,7 @@ std::vector<Point> read_point_cloud(const std::string& input)
   std::vector<Point> points;
   if(extension(input) == "off") {
     CGAL::Surface_mesh<Point> m;
-    if(CGAL::IO::read_polygon_mesh(input, m))
+    if(read_mesh(input, m))
       points.assign(m.points().begin(), m.points().end());
   } else {
     CGAL::IO::read_points(input, std::back_inserter(points));
@@ -154,7 +260,7 @@ std::vector<Point> read_or_sample_points(const std::string& input, std::size_t n
   const std::string ext = extension(input);
   if(ext == "off" || ext == "ply" || ext == "obj" || ext == "stl") {
     CGAL::Surface_mesh<Point> m;
-    if(CGAL::IO::read_polygon_mesh(input, m) && num_faces(m) > 0)
+    if(read_mesh(input, m) && num_faces(m) > 0)
       return sample_mesh_faces(m, n);
     if(ext == "off")
       throw std::runtime_error("cannot read a mesh from '" + input + "'");

@@ -157,7 +157,7 @@ int main(int argc, char** argv)
       std::vector<Point> pts;
       if(ext == "off") {
         Mesh source;
-        if(!CGAL::IO::read_polygon_mesh(input, source) || source.is_empty())
+        if(!ds_example::read_mesh(input, source) || source.is_empty())
           throw std::runtime_error("cannot read a mesh from '" + input + "'");
         pts = ds_example::sample_mesh_faces(source, samples);
         std::cerr << "sampled " << pts.size() << " points on " << input << '\n';

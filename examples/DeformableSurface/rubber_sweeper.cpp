@@ -17,6 +17,7 @@
 // vertices come after the input's, which keep their order. The summary: vertices=, handle_error=
 // (the distance from the handle to the end of the path), distance_seconds= (the distances and
 // parameters), deform_seconds= (one deformation pass).
+#include "example_clouds.h"
 #include "example_images.h"
 #include "example_support.h"
 
@@ -174,7 +175,7 @@ int main(int argc, char** argv)
       CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(4));
       for(VD v : vertices(mesh))
         mesh.point(v) = CGAL::ORIGIN + (mesh.point(v) - CGAL::ORIGIN) / std::sqrt((mesh.point(v) - CGAL::ORIGIN).squared_length());
-    } else if(!CGAL::IO::read_polygon_mesh(input, mesh) || mesh.is_empty()) {
+    } else if(!ds_example::read_mesh(input, mesh) || mesh.is_empty()) {
       throw std::runtime_error("cannot read a mesh from '" + input + "'");
     }
     std::cerr << (sphere ? std::string("sphere") : "read " + input) << ": " << num_vertices(mesh) << " vertices, "

@@ -5,6 +5,7 @@
 //
 // Edges whose dihedral angle deviates from flat by more than --sharp-angle are tagged sharp (0 tags
 // none; the border is always sharp), and stay sharp through the levels. Default: CGAL's fandisk.
+#include "example_clouds.h"
 #include "example_support.h"
 
 #include <DeformableSurface/mesh_topology.h>
@@ -43,7 +44,7 @@ int main(int argc, char** argv)
     if(!std::ifstream(input))
       throw std::runtime_error("cannot open '" + input + "'");
     Mesh mesh;
-    if(!CGAL::IO::read_polygon_mesh(input, mesh) || mesh.is_empty())
+    if(!ds_example::read_mesh(input, mesh) || mesh.is_empty())
       throw std::runtime_error("cannot read a polygon mesh from '" + input + "'");
     std::cerr << "read " << mesh.number_of_faces() << " faces from " << input << '\n';
 

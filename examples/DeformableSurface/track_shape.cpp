@@ -16,6 +16,7 @@
 // border pixels and filtered with a constant-position Kalman filter.
 // Per-frame lines give the estimates and their standard deviations; the summary the errors (disc)
 // or the distances to the silhouette (silhouette) and the mean normalized innovation squared.
+#include "example_clouds.h"
 #include "example_images.h"
 #include "example_support.h"
 
@@ -237,7 +238,7 @@ int track_silhouette(const ds_example::Command_line& cl, std::size_t frames, dou
 {
   const std::string path = cl.has("mesh") ? cl.get("mesh") : ds_example::default_data("meshes/bunny00.off");
   Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(path, mesh) || num_vertices(mesh) == 0)
+  if(!ds_example::read_mesh(path, mesh) || num_vertices(mesh) == 0)
     throw std::runtime_error("cannot read the mesh '" + path + "'");
   const std::size_t n = cl.get_as<std::size_t>("points");
   if(n < 8)

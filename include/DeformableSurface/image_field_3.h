@@ -11,10 +11,14 @@
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Image_3.h>
 
+#include <zlib.h>
+
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -22,6 +26,92 @@
 
 namespace CGAL {
 namespace Deformable_surface {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// Checks an INRIMAGE-4 file (plain or gzip-compressed): a header that starts with the magic line
+// and ends with "##}\n" (256 bytes or a multiple as a rule, shorter in some files), positive dimensions, a known voxel type, positive
+// voxel sizes, and at least as many bytes of voxels as the header announces.
+inline void check_inrimage_file(const std::string& filename, const char* where)
+{
+  auto fail = [&](const std::string& why) {
+    throw std::runtime_error(std::string(where) + ": cannot read the image '" + filename + "': " + why);
+  };
+  struct Closer
+  {
+    gzFile f;
+    ~Closer() { if(f != nullptr) gzclose(f); }
+  } file{gzopen(filename.c_str(), "rb")};
+  if(file.f == nullptr)
+    fail("cannot open it");
+  const std::string magic = "#INRIMAGE-4#{";
+  std::string header; // the bytes read so far: the header, then the first voxels
+  std::size_t end = std::string::npos;
+  std::vector<char> buffer(1 << 16);
+  while(end == std::string::npos) {
+    const int n = gzread(file.f, buffer.data(), 256);
+    if(n > 0)
+      header.append(buffer.data(), std::size_t(n));
+    if(header.size() >= magic.size() ? header.compare(0, magic.size(), magic) != 0
+                                     : header.compare(0, header.size(), magic, 0, header.size()) != 0)
+      fail("not an INRIMAGE-4 file (the only format read)");
+    end = header.find("##}\n");
+    if(end == std::string::npos && (n <= 0 || header.size() >= 65536))
+      fail(header.size() < magic.size() ? "not an INRIMAGE-4 file (too short)" : "its header does not end with ##}");
+  }
+  double found = double(header.size() - (end + 4));
+  header.resize(end);
+  std::map<std::string, std::string> fields;
+  std::istringstream lines(header.substr(magic.size()));
+  for(std::string line; std::getline(lines, line);) {
+    const std::size_t eq = line.find('=');
+    if(eq != std::string::npos)
+      fields[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  auto number = [&](const char* key, double fallback) {
+    const auto it = fields.find(key);
+    if(it == fields.end())
+      return fallback;
+    std::istringstream in(it->second);
+    double x = std::numeric_limits<double>::quiet_NaN();
+    in >> x;
+    return x;
+  };
+  const double dims[4] = {number("XDIM", 0), number("YDIM", 0), number("ZDIM", 1), number("VDIM", 1)};
+  for(double d : dims)
+    if(!(d >= 1 && d <= double(1 << 20) && d == std::floor(d)))
+      fail("its dimensions (XDIM, YDIM, ZDIM, VDIM) must be whole numbers from 1 to 2^20");
+  for(const char* key : {"VX", "VY", "VZ"}) {
+    const double v = number(key, 1);
+    if(!(v > 0) || !std::isfinite(v))
+      fail(std::string("its voxel size ") + key + " must be positive and finite");
+  }
+  const double bits = number("PIXSIZE", 8);
+  const std::string type = fields.count("TYPE") ? fields["TYPE"] : std::string("unsigned fixed");
+  const bool fixed = type == "unsigned fixed" || type == "signed fixed";
+  if(!((fixed && (bits == 8 || bits == 16 || bits == 32 || bits == 64)) || (type == "float" && (bits == 32 || bits == 64))))
+    fail("its voxel type (TYPE, PIXSIZE) is not one of unsigned fixed, signed fixed (8, 16, 32, 64 bits) or float (32, 64 bits)");
+  const std::string cpu = fields.count("CPU") ? fields["CPU"] : std::string();
+  if(!(cpu.rfind("decm", 0) == 0 || cpu.rfind("alpha", 0) == 0 || cpu.rfind("pc", 0) == 0 || cpu.rfind("sun", 0) == 0 ||
+       cpu.rfind("sgi", 0) == 0))
+    fail("its byte order (CPU) must be one of decm, alpha, pc (little endian), sun, sgi (big endian)");
+  const double expected = dims[0] * dims[1] * dims[2] * dims[3] * bits / 8;
+  if(expected > 1e12)
+    fail("it announces more than 10^12 bytes of voxels");
+  while(found < expected) {
+    const int n = gzread(file.f, buffer.data(), unsigned(buffer.size()));
+    if(n <= 0)
+      break;
+    found += n;
+  }
+  if(found < expected)
+    fail("it holds " + std::to_string(std::size_t(found)) + " bytes of voxels, its header announces " +
+         std::to_string(std::size_t(expected)));
+}
+
+} // namespace internal
+/// \endcond
 
 /*!
   \ingroup PkgDeformableSurfaceFields
@@ -85,10 +175,15 @@ public:
     : grid_(dims, spacing, to_coords(origin), std::move(values), "Image_field_3")
   {}
 
-  /// Reads an image file that `CGAL::Image_3` reads (`.inr`, `.inr.gz`, ...).
-  /// \throws std::runtime_error naming the file when it cannot be read.
+  /// Reads an INRIMAGE-4 file (`.inr`, or gzip-compressed `.inr.gz`) through `CGAL::Image_3`.
+  /// The header is checked first (the magic line, the dimensions, the voxel type and size, the
+  /// byte order, the voxel sizes, and that the file holds all the voxels it announces), because CGAL's reader
+  /// detects the format by the file's first bytes and can allocate the announced size or loop on a
+  /// corrupt file; files of CGAL's other formats are not read.
+  /// \throws std::runtime_error naming the file and the problem when it cannot be read.
   static Image_field_3 read(const std::string& filename)
   {
+    internal::check_inrimage_file(filename, "Image_field_3::read");
     CGAL::Image_3 image;
     if(!image.read(filename))
       throw std::runtime_error("Image_field_3::read: cannot read the image '" + filename + "'");

@@ -7,8 +7,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace DS = CGAL::Deformable_surface;
@@ -193,4 +196,37 @@ TEST_CASE("bad images are rejected with a clear error", "[image_field_3]")
   CHECK_THROWS_WITH(ok.gaussian_smoothed(-1), Catch::Contains("sigma"));
   CHECK_THROWS_WITH(ok.edge_stopping(1, 0), Catch::Contains("lambda"));
   CHECK_THROWS_AS(Img(CGAL::Image_3()), std::invalid_argument);
+}
+
+TEST_CASE("Image_field_3::read checks the INRIMAGE-4 header before CGAL reads the file", "[image_field_3]")
+{
+  using Img = DS::Image_field_3<Epick>;
+  auto write = [](const std::string& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+  };
+  auto inr = [](const std::string& fields, std::size_t voxel_bytes) {
+    std::string h = "#INRIMAGE-4#{\n" + fields + (fields.find("CPU=") == std::string::npos ? "CPU=decm\n" : "");
+    h += std::string(256 - 4 - h.size(), '\n') + "##}\n";
+    return h + std::string(voxel_bytes, '\x01');
+  };
+  // a well-formed 2 x 3 x 4 image of bytes, and one of floats with its voxel sizes
+  const Img a = Img::read(write("read_ok.inr", inr("XDIM=2\nYDIM=3\nZDIM=4\nTYPE=unsigned fixed\nPIXSIZE=8 bits\n", 24)));
+  CHECK(a.dimensions() == std::array<std::size_t, 3>{2, 3, 4});
+  CHECK(a.voxel(1, 2, 3) == 1);
+  // CGAL's data has a header shorter than 256 bytes
+  CHECK(Img::read(ds_test::data_path("images/small-scalar.inr")).dimensions()[0] == 2);
+  // what CGAL's reader would allocate, loop on, or take for another format
+  CHECK_THROWS_WITH(Img::read(write("read_pgm.inr", "P2\n2 2\n255\n1 2 3 4\n")), Catch::Contains("not an INRIMAGE-4 file"));
+  CHECK_THROWS_WITH(Img::read(write("read_short.inr", "#INRIM")), Catch::Contains("too short"));
+  CHECK_THROWS_WITH(Img::read(write("read_open.inr", "#INRIMAGE-4#{\nXDIM=2\n")), Catch::Contains("does not end"));
+  CHECK_THROWS_WITH(Img::read(write("read_huge.inr", inr("XDIM=100000\nYDIM=100000\nZDIM=100000\n", 8))),
+                    Catch::Contains("more than 10^12 bytes"));
+  CHECK_THROWS_WITH(Img::read(write("read_big.inr", inr("XDIM=1000\nYDIM=1000\nZDIM=100\n", 8))),
+                    Catch::Contains("holds 8 bytes of voxels, its header announces 100000000"));
+  CHECK_THROWS_WITH(Img::read(write("read_trunc.inr", inr("XDIM=4\nYDIM=4\nZDIM=4\n", 10))), Catch::Contains("holds 10 bytes"));
+  CHECK_THROWS_WITH(Img::read(write("read_zero.inr", inr("XDIM=0\nYDIM=4\nZDIM=4\n", 10))), Catch::Contains("dimensions"));
+  CHECK_THROWS_WITH(Img::read(write("read_type.inr", inr("XDIM=1\nYDIM=1\nTYPE=float\nPIXSIZE=8 bits\n", 10))), Catch::Contains("voxel type"));
+  CHECK_THROWS_WITH(Img::read(write("read_vx.inr", inr("XDIM=1\nYDIM=1\nVX=-1\n", 10))), Catch::Contains("voxel size VX"));
+  CHECK_THROWS_WITH(Img::read(write("read_cpu.inr", inr("XDIM=1\nYDIM=1\nCPU=vax\n", 10))), Catch::Contains("byte order (CPU)"));
 }
