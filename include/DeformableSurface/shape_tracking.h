@@ -110,6 +110,7 @@ class Surface_tracker_3
 public:
   /// \name Types
   /// @{
+
   using Triangle_mesh = TriangleMesh; ///< the mesh type
   /// The mesh's point type.
   using Point_3 = typename boost::property_traits<typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type;
@@ -315,6 +316,7 @@ public:
 
   /// \name Access
   /// @{
+
   /// The tracked mesh.
   const TriangleMesh& mesh() const { return tm_; }
   /// The reports of the frames tracked so far.
