@@ -49,6 +49,7 @@ ds_add_test(test_swept_surface)
 ds_add_test(test_dynamic_nurbs)
 ds_add_test(test_probabilistic_fitting)
 ds_add_test(test_shape_tracking)
+ds_add_test(test_sketch_inflation)
 
 # The fuzz targets on their seeds and regression inputs.
 add_subdirectory(fuzz)
@@ -148,6 +149,15 @@ add_test(NAME test_probabilistic_fitting_examples
 # the translating ball (every frame keeps the vertices); bad options fail with one line.
 add_test(NAME test_shape_tracking_examples
   COMMAND sh -c "'${CMAKE_BINARY_DIR}/bin/track_surface' --frames 12 --output tsf --picture tsf.png > tsf.out && grep -q '^frames=12$' tsf.out && grep -q '^components_first=1$' tsf.out && grep -q '^components_last=2$' tsf.out && awk -F= '/^correspondence_frames=/{f=1; ok=($2 >= 6)} END{exit !(f && ok)}' tsf.out && awk -F= '/^max_distance=/{f=1; ok=($2 < 0.5)} END{exit !(f && ok)}' tsf.out && grep -q '^seconds=' tsf.out && test -s tsf_000.off && test -s tsf_011.off && test -s tsf.png && '${CMAKE_BINARY_DIR}/bin/track_surface' --scene translate --frames 8 --output tst > tst.out && grep -q '^correspondence_frames=7$' tst.out && grep -q '^topology_changes=0$' tst.out && awk -F= '/^max_distance=/{f=1; ok=($2 < 0.5)} END{exit !(f && ok)}' tst.out && ! '${CMAKE_BINARY_DIR}/bin/track_surface' --scene bogus 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/track_surface' --frames 1 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/track_surface' /nonexistent.inr 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/track_surface' --bogus 2>/dev/null"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The sketch example on its generated strokes (a rounded star and a circle: two components of genus 0,
+# stationary, outline within 5% of the largest inner distance of the strokes, mesh and picture
+# written) and on a square ring given as a file (genus 1 at thickness 0.5); a zero thickness, a
+# stroke that is not closed, an odd number of coordinates, a missing file and an unknown option
+# fail with one line.
+add_test(NAME test_sketch_inflation_examples
+  COMMAND sh -c "'${CMAKE_BINARY_DIR}/bin/sketch_to_surface' generated sk.off --picture sk.png > sk.out && grep -q '^strokes=2$' sk.out && grep -q '^seeds=2$' sk.out && grep -q '^components=2$' sk.out && grep -q '^genus=0$' sk.out && grep -q '^converged=1$' sk.out && awk -F= '/^silhouette_error=/{f=1; ok=($2 < 0.05)} END{exit !(f && ok)}' sk.out && grep -q '^vertices=' sk.out && grep -q '^steps=' sk.out && grep -q '^seconds=' sk.out && test -s sk.off && test -s sk.png && echo 0 0 4 0 4 4 0 4 > sk_ring.txt && echo 1 1 3 1 3 3 1 3 >> sk_ring.txt && '${CMAKE_BINARY_DIR}/bin/sketch_to_surface' sk_ring.txt sk_ring.off --thickness 0.5 > sk_ring.out && grep -q '^strokes=2$' sk_ring.out && grep -q '^components=1$' sk_ring.out && grep -q '^genus=1$' sk_ring.out && test -s sk_ring.off && echo 0 0 1 0 2 0.1 3 0.3 4 0.6 5 1 > sk_open.txt && echo 0 0 1 > sk_odd.txt && ! '${CMAKE_BINARY_DIR}/bin/sketch_to_surface' --thickness 0 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/sketch_to_surface' sk_open.txt 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/sketch_to_surface' sk_odd.txt 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/sketch_to_surface' /nonexistent.txt 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/sketch_to_surface' --bogus 2>/dev/null"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 endif()
