@@ -83,6 +83,7 @@ CGAL_DS_NAMED_PARAMETER_TAG(colour_sigma_t, colour_sigma)
 CGAL_DS_NAMED_PARAMETER_TAG(number_of_resolution_levels_t, number_of_resolution_levels)
 CGAL_DS_NAMED_PARAMETER_TAG(evolution_time_t, evolution_time)
 CGAL_DS_NAMED_PARAMETER_TAG(thickness_t, thickness)
+CGAL_DS_NAMED_PARAMETER_TAG(undo_depth_t, undo_depth)
 #undef CGAL_DS_NAMED_PARAMETER_TAG
 } // namespace internal_np
 /// \endcond
@@ -138,6 +139,7 @@ CGAL_DS_NAMED_PARAMETER_TAG(thickness_t, thickness)
   | `colour_sigma(s)`, `number_of_resolution_levels(n)` | the colour deviation at which two views stop agreeing; the levels of a coarse-to-fine reconstruction | `Multi_view_reconstruction_3` |
   | `evolution_time(t)` | how long a flow runs (its time, not its steps) | `deform_by_scalar_field()` |
   | `thickness(t)` | how thick an inflated sketch is, relative to its width | `inflate_sketch()` |
+  | `undo_depth(n)` | how many edits of an interactive session can be undone (a copy of the mesh is kept for each) | `Shape_design_3` |
 */
 namespace parameters {
 
@@ -235,6 +237,7 @@ CGAL_DS_NAMED_PARAMETER(colour_sigma_t, colour_sigma)
 CGAL_DS_NAMED_PARAMETER(number_of_resolution_levels_t, number_of_resolution_levels)
 CGAL_DS_NAMED_PARAMETER(evolution_time_t, evolution_time)
 CGAL_DS_NAMED_PARAMETER(thickness_t, thickness)
+CGAL_DS_NAMED_PARAMETER(undo_depth_t, undo_depth)
 /// \endcond
 
 } // namespace parameters

@@ -50,6 +50,8 @@ ds_add_test(test_dynamic_nurbs)
 ds_add_test(test_probabilistic_fitting)
 ds_add_test(test_shape_tracking)
 ds_add_test(test_sketch_inflation)
+ds_add_test(test_scalar_field_deformation)
+ds_add_test(test_multi_view_reconstruction)
 
 # The fuzz targets on their seeds and regression inputs.
 add_subdirectory(fuzz)
@@ -149,6 +151,22 @@ add_test(NAME test_probabilistic_fitting_examples
 # the translating ball (every frame keeps the vertices); bad options fail with one line.
 add_test(NAME test_shape_tracking_examples
   COMMAND sh -c "'${CMAKE_BINARY_DIR}/bin/track_surface' --frames 12 --output tsf --picture tsf.png > tsf.out && grep -q '^frames=12$' tsf.out && grep -q '^components_first=1$' tsf.out && grep -q '^components_last=2$' tsf.out && awk -F= '/^correspondence_frames=/{f=1; ok=($2 >= 6)} END{exit !(f && ok)}' tsf.out && awk -F= '/^max_distance=/{f=1; ok=($2 < 0.5)} END{exit !(f && ok)}' tsf.out && grep -q '^seconds=' tsf.out && test -s tsf_000.off && test -s tsf_011.off && test -s tsf.png && '${CMAKE_BINARY_DIR}/bin/track_surface' --scene translate --frames 8 --output tst > tst.out && grep -q '^correspondence_frames=7$' tst.out && grep -q '^topology_changes=0$' tst.out && awk -F= '/^max_distance=/{f=1; ok=($2 < 0.5)} END{exit !(f && ok)}' tst.out && ! '${CMAKE_BINARY_DIR}/bin/track_surface' --scene bogus 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/track_surface' --frames 1 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/track_surface' /nonexistent.inr 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/track_surface' --bogus 2>/dev/null"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The multiple-view reconstruction example: the default textured torus from 12 rendered views (one
+# component, genus 1, mean distance under 1% and largest under 10% of its size, a split opens its
+# hole) with its picture, and the sphere (genus 0, all vertices within 2% of its radius); one view,
+# too many levels for the images, a missing file and an unknown option fail with one line.
+add_test(NAME test_multi_view_reconstruction_examples
+  COMMAND sh -c "'${CMAKE_BINARY_DIR}/bin/reconstruct_multi_view' > mv.out 2>/dev/null && grep -q '^views=12$' mv.out && grep -q '^components=1$' mv.out && grep -q '^genus=1$' mv.out && grep -q '^levels=2$' mv.out && grep -q '^converged=1$' mv.out && grep -q '^steps=' mv.out && grep -q '^seconds=' mv.out && awk -F= '/^mean_distance=/{f=1; ok=($2 < 0.01)} END{exit !(f && ok)}' mv.out && awk -F= '/^max_distance=/{f=1; ok=($2 < 0.1)} END{exit !(f && ok)}' mv.out && ! grep -q '^splits=0$' mv.out && test -s multi_view.off && '${CMAKE_BINARY_DIR}/bin/reconstruct_multi_view' sphere mvs.off --picture mvs.png > mvs.out 2>/dev/null && grep -q '^components=1$' mvs.out && grep -q '^genus=0$' mvs.out && awk -F= '/^mean_distance=/{f=1; ok=($2 < 0.005)} END{exit !(f && ok)}' mvs.out && awk -F= '/^max_distance=/{f=1; ok=($2 < 0.02)} END{exit !(f && ok)}' mvs.out && test -s mvs.off && test -s mvs.png && ! '${CMAKE_BINARY_DIR}/bin/reconstruct_multi_view' torus mv1.off --views 1 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/reconstruct_multi_view' torus mv2.off --size 8 --levels 3 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/reconstruct_multi_view' /nonexistent.off 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/reconstruct_multi_view' --bogus 2>/dev/null"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The scalar-field design example on its default unit sphere: a bump and a dent of about R T (T =
+# 0.2) along the normal, and a handle that merges once (genus 1), every edit written, the mesh
+# without self-intersection and without triangles under 20 degrees; a shorter time gives a lower
+# bump; a non-positive time, an open mesh, a missing file and an unknown option fail with one line.
+add_test(NAME test_scalar_field_deformation_examples
+  COMMAND sh -c "'${CMAKE_BINARY_DIR}/bin/design_shape' sphere ds.off --picture ds.png > ds.out && grep -q '^edits=3$' ds.out && grep -q '^input_genus=0$' ds.out && grep -q '^genus=1$' ds.out && grep -q '^merges=1$' ds.out && grep -q '^self_intersecting=0$' ds.out && awk -F= '/^small_angle_fraction=/{v=$2; f=1} END{exit !(f && v <= 0.05)}' ds.out && awk -F= '/^bump_height=/{v=$2} END{exit !(v > 0.18 && v < 0.2)}' ds.out && awk -F= '/^dent_depth=/{v=$2} END{exit !(v > 0.18 && v < 0.2)}' ds.out && grep -q '^min_angle=' ds.out && grep -q '^vertices=' ds.out && grep -q '^seconds=' ds.out && test -s ds.off && test -s ds_edit1.off && test -s ds_edit2.off && test -s ds_edit3.off && test -s ds.png && '${CMAKE_BINARY_DIR}/bin/design_shape' sphere dst.off --time 0.1 > dst.out && awk -F= '/^bump_height=/{v=$2} END{exit !(v > 0.095 && v < 0.1)}' dst.out && ! '${CMAKE_BINARY_DIR}/bin/design_shape' --time 0 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/design_shape' '${DS_DATA_DIR}/meshes/cube-ouvert.off' 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/design_shape' /nonexistent.off 2>/dev/null && ! '${CMAKE_BINARY_DIR}/bin/design_shape' --bogus 2>/dev/null"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The sketch example on its generated strokes (a rounded star and a circle: two components of genus 0,

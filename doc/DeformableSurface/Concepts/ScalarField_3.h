@@ -18,6 +18,8 @@ struct Sphere_distance
 \cgalHasModel `CGAL::Deformable_surface::Image_field_3`
 \cgalHasModel `CGAL::Deformable_surface::Implicit_field_3`
 \cgalHasModel `CGAL::Deformable_surface::Quadric_3`
+\cgalHasModel `CGAL::Deformable_surface::Gaussian_blobs_3`
+\cgalHasModel `CGAL::Deformable_surface::Painted_surface_field_3`
 \cgalHasModel `CGAL::Deformable_surface::Sketch_field_3`
 */
 class ScalarField_3

@@ -28,6 +28,8 @@ auto speed = [](const DS::Front_point<K>& q) { return 1.0 + 0.2 * q.curvature; }
 \cgalHasModel `CGAL::Deformable_surface::Region_speed`
 \cgalHasModel `CGAL::Deformable_surface::Sum_speed`
 \cgalHasModel `CGAL::Deformable_surface::Product_speed`
+\cgalHasModel `CGAL::Deformable_surface::Scalar_field_speed`
+\cgalHasModel `CGAL::Deformable_surface::Photo_consistency_speed`
 */
 class SpeedFunction
 {
