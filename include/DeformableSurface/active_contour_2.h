@@ -894,7 +894,14 @@ private:
   \ingroup PkgDeformableSurfaceSnakes
   Moves the snake `contour` (changed in place; it may gain or lose points with a `point_spacing`)
   on `potential` until it is stationary or `np`'s `number_of_iterations` are done: the one-call
-  form of `Active_contour_2` (the same named parameters).
+  form of `Active_contour_2` (the same named parameters), and:
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{visitor}
+      \cgalParamDescription{sees a `Step_report` after each step and may stop the run (see `Active_contour_2::run()`)}
+      \cgalParamType{a model of `Visitor`}
+      \cgalParamDefault{`Default_visitor`}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
   \throws std::invalid_argument as the constructor of `Active_contour_2` (`contour` is unchanged).
 */
 template <class GeomTraits, class ScalarField, class NamedParameters = parameters::Default_named_parameters>
@@ -902,7 +909,8 @@ Active_contour_status evolve_active_contour(std::vector<typename GeomTraits::Poi
                                             const NamedParameters& np = parameters::default_values())
 {
   Active_contour_2<GeomTraits, ScalarField> snake(contour, potential, np);
-  const Active_contour_status status = snake.run();
+  auto visitor = parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::visitor), Default_visitor());
+  const Active_contour_status status = snake.run(visitor);
   contour = snake.points();
   return status;
 }

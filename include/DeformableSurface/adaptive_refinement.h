@@ -138,7 +138,8 @@ struct Identity_projection
     \cgalParamNEnd
   \cgalNamedParamsEnd
 
-  \throws std::invalid_argument if `tm` is not a triangle mesh (the mesh is unchanged).
+  \throws std::invalid_argument if `tm` is not a triangle mesh or a vertex of the faces has a
+  coordinate that is not finite (the mesh is unchanged).
 */
 template <class TriangleMesh, class FaceRange, class NamedParameters = parameters::Default_named_parameters>
 Refinement_report refine_faces(TriangleMesh& tm, const FaceRange& face_range,
@@ -156,6 +157,10 @@ Refinement_report refine_faces(TriangleMesh& tm, const FaceRange& face_range,
   if(!CGAL::is_triangle_mesh(tm))
     internal::throw_invalid_argument("refine_faces", "the mesh is not a triangle mesh");
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_property_map(CGAL::vertex_point, tm));
+  for(face_descriptor f : face_range)
+    for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+      if(!internal::is_finite_point_3(get(vpm, v)))
+        internal::throw_invalid_argument("refine_faces", "a vertex of the faces has a coordinate that is not finite");
   using VPM = decltype(vpm);
   using Point = typename boost::property_traits<VPM>::value_type;
   const Refinement_rule rule =

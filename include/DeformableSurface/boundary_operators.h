@@ -79,7 +79,8 @@ Vector outward_edge_conormal(const Vector& ab, const Vector& ac)
     \cgalParamNEnd
   \cgalNamedParamsEnd
 
-  \throws std::invalid_argument if `h` is not a border halfedge.
+  \throws std::invalid_argument if `h` is not a border halfedge, or a vertex of the two faces
+  along it has a coordinate that is not finite.
 */
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Boundary_vertex_frame_3<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
@@ -90,7 +91,7 @@ boundary_vertex_frame(typename boost::graph_traits<TriangleMesh>::halfedge_descr
   using Vector_3 = typename GT::Vector_3;
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  if(!is_border(h, tm))
+  if(h == boost::graph_traits<TriangleMesh>::null_halfedge() || !is_border(h, tm))
     internal::throw_invalid_argument("boundary_vertex_frame", "the halfedge is not a border halfedge");
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
@@ -101,6 +102,9 @@ boundary_vertex_frame(typename boost::graph_traits<TriangleMesh>::halfedge_descr
   // the faces across the two boundary edges, and their third vertices
   const auto& c1 = get(vpm, target(next(opposite(h, tm), tm), tm));
   const auto& c2 = get(vpm, target(next(opposite(hn, tm), tm), tm));
+  for(const auto* p : {&v, &v1, &v2, &c1, &c2})
+    if(!internal::is_finite_point_3(*p))
+      internal::throw_invalid_argument("boundary_vertex_frame", "a vertex around the halfedge has a coordinate that is not finite");
 
   Boundary_vertex_frame_3<GT> out;
   const Vector_3 n1 = internal::outward_edge_conormal(Vector_3(v - v1), Vector_3(c1 - v1));

@@ -22,6 +22,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <string>
@@ -494,7 +495,8 @@ private:
 */
 struct Deformable_superquadric_parameters
 {
-  /// The nodes of the grid of local displacements along the longitude `u` (at least 3).
+  /// The nodes of the grid of local displacements along the longitude `u` (at least 3; with
+  /// `resolution_v`, at most 2^20 nodes).
   std::size_t resolution_u = 32;
   /// The intervals of the grid along the latitude `v` (at least 2; the two pole rows are one node each).
   std::size_t resolution_v = 16;
@@ -633,6 +635,8 @@ public:
       internal::throw_invalid_argument(where, "parameter 'resolution_u' must be at least 3");
     if(prm_.resolution_v < 2)
       internal::throw_invalid_argument(where, "parameter 'resolution_v' must be at least 2");
+    if(double(prm_.resolution_u) * double(prm_.resolution_v) > double(std::size_t(1) << 20))
+      internal::throw_invalid_argument(where, "parameters 'resolution_u' and 'resolution_v' give more than 2^20 nodes");
     internal::check_non_negative(prm_.membrane_weight, where, "membrane_weight");
     internal::check_non_negative(prm_.thin_plate_weight, where, "thin_plate_weight");
     internal::check_non_negative(prm_.displacement_weight, where, "displacement_weight");
@@ -1363,7 +1367,9 @@ struct Superquadric_fit
   std::size_t iterations = 0;        ///< the steps of the kept start (both stages)
   std::size_t global_iterations = 0; ///< the steps of the global stage
   std::size_t local_iterations = 0;  ///< the steps of the global and local stage
+  std::size_t steps = 0;             ///< every dynamic step, the trial starts included: the steps the visitor saw
   bool converged = false;            ///< the last stage converged
+  bool cancelled = false;            ///< the visitor stopped the fit
   double rms_distance = 0;           ///< the root mean square distance of the points to the model at the end
   double max_distance = 0;           ///< the largest distance of a point to the model at the end
   double global_rms_distance = 0;    ///< the root mean square distance after the global stage
@@ -1379,15 +1385,21 @@ struct Superquadric_fit
   global dynamics, the best one runs on until it converges or `number_of_iterations` steps; then,
   if `local_deformation` is set, the global parameters and the local displacements run together.
 
+  Every dynamic step (of the trial starts too) is reported to `visitor` (see
+  `Deformable_superquadric_3::run()`); when it returns `false` the fit ends there, with the best
+  start so far as the result and `cancelled` set.
+
   \tparam PointRange a range of `Point_3` of a `Kernel`.
+  \tparam Visitor a model of `Visitor`.
 
   \throws std::invalid_argument with fewer than 10 points, a point that is not finite, points all on a
   plane or on a line (their extent across the plane, or across the line, at most `1e-9` times
   their largest extent along the principal axes), or a parameter out of range.
 */
-template <class PointRange>
+template <class PointRange, class Visitor = Default_visitor>
 Superquadric_fit<typename CGAL::Kernel_traits<std::decay_t<decltype(*std::begin(std::declval<const PointRange&>()))> >::Kernel>
-fit_deformable_superquadric(const PointRange& points, const Superquadric_fit_parameters& parameters = Superquadric_fit_parameters())
+fit_deformable_superquadric(const PointRange& points, const Superquadric_fit_parameters& parameters = Superquadric_fit_parameters(),
+                            Visitor visitor = Visitor())
 {
   using Point_3 = std::decay_t<decltype(*std::begin(points))>;
   using GT = typename CGAL::Kernel_traits<Point_3>::Kernel;
@@ -1473,27 +1485,36 @@ fit_deformable_superquadric(const PointRange& points, const Superquadric_fit_par
     sp.rotation = {{q.w(), q.x(), q.y(), q.z()}};
     starts.emplace_back(Superquadric_3<GT>(sp), dp);
     starts.back().set_data(pts);
-    runs.push_back(starts.back().run(trial_steps));
+    runs.push_back(starts.back().run(trial_steps, std::ref(visitor)));
+    if(runs.back().cancelled)
+      break;
   }
+  Superquadric_fit<GT> out;
   std::size_t best = 0;
-  for(std::size_t k = 1; k < 3; ++k)
+  for(std::size_t k = 0; k < starts.size(); ++k) {
+    out.steps += runs[k].steps;
     if(starts[k].energy() < starts[best].energy())
       best = k;
+  }
+  out.cancelled = runs.back().cancelled;
   Model model = starts[best];
   Deformable_superquadric_run run = runs[best];
-  Superquadric_fit<GT> out;
   out.global_iterations = run.steps;
-  if(!run.converged && parameters.number_of_iterations > trial_steps) {
-    run = model.run(parameters.number_of_iterations - trial_steps);
+  if(!out.cancelled && !run.converged && parameters.number_of_iterations > trial_steps) {
+    run = model.run(parameters.number_of_iterations - trial_steps, std::ref(visitor));
     out.global_iterations += run.steps;
+    out.steps += run.steps;
+    out.cancelled = run.cancelled;
   }
   out.global_rms_distance = model.rms_distance();
   out.converged = run.converged;
-  if(parameters.local_deformation) {
+  if(!out.cancelled && parameters.local_deformation) {
     model.set_local_deformation(true);
-    run = model.run(parameters.number_of_iterations);
+    run = model.run(parameters.number_of_iterations, std::ref(visitor));
     out.local_iterations = run.steps;
+    out.steps += run.steps;
     out.converged = run.converged;
+    out.cancelled = run.cancelled;
   }
   out.iterations = out.global_iterations + out.local_iterations;
   out.rms_distance = model.rms_distance();

@@ -5,6 +5,7 @@
 /// \file differential_operators.h
 /// Discrete differential operators at the vertices of a triangle mesh (Meyer, Desbrun, Schroeder, Barr).
 
+#include <DeformableSurface/internal/checks.h>
 #include <DeformableSurface/named_parameters.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -176,7 +177,8 @@ Vertex_curvature_3<GT> one_ring_curvature(typename boost::graph_traits<TriangleM
   (`sum over the border edges e of (|e| / 2) nu_e`, `nu_e` the outward unit conormal of `e`) added
   to the Laplace-Beltrami sum.
 
-  A vertex whose incident faces all have zero area gets null vectors and zero curvatures.
+  A vertex whose incident faces all have zero area, or an isolated vertex, gets null vectors and
+  zero curvatures.
 
   \tparam TriangleMesh a model of `FaceGraph` with triangle faces.
   \tparam NamedParameters a sequence of named parameters.
@@ -193,6 +195,9 @@ Vertex_curvature_3<GT> one_ring_curvature(typename boost::graph_traits<TriangleM
       \cgalParamDefault{the kernel of the point type of the vertex point map}
     \cgalParamNEnd
   \cgalNamedParamsEnd
+
+  \throws std::invalid_argument if a vertex of the one-ring of `v` has a coordinate that is not finite
+  or a face around `v` is not a triangle.
 */
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Vertex_curvature_3<typename GetGeomTraits<TriangleMesh, NamedParameters>::type>
@@ -204,6 +209,17 @@ vertex_curvature(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v
   using parameters::get_parameter;
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
+  if(halfedge(v, tm) != boost::graph_traits<TriangleMesh>::null_halfedge()) {
+    constexpr const char* where = "vertex_curvature";
+    if(!internal::is_finite_point_3(get(vpm, v)))
+      internal::throw_invalid_argument(where, "the vertex has a coordinate that is not finite");
+    for(auto h : CGAL::halfedges_around_target(halfedge(v, tm), tm)) {
+      if(!internal::is_finite_point_3(get(vpm, source(h, tm))))
+        internal::throw_invalid_argument(where, "a neighbour of the vertex has a coordinate that is not finite");
+      if(!is_border(h, tm) && next(next(next(h, tm), tm), tm) != h)
+        internal::throw_invalid_argument(where, "a face around the vertex is not a triangle");
+    }
+  }
   bool boundary = false;
   Vertex_curvature_3<GT> out = internal::one_ring_curvature<GT>(v, tm, vpm, &boundary);
   if(!boundary || out.area == 0)

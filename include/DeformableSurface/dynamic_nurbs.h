@@ -321,10 +321,11 @@ public:
   /*!
     The Jacobian `J(u, v)` of patch `k` (3 rows, one column per generalized coordinate): `s(u, v) =
     J p` (the test checks it).
+    \throws std::invalid_argument on a bad patch or parameters outside its domain.
   */
   Sparse jacobian(std::size_t k, double u, double v) const
   {
-    check_patch(k, "Dynamic_nurbs_3::jacobian");
+    check_parameters(k, u, v, "Dynamic_nurbs_3::jacobian");
     const Local l = local(k, u, v, 0);
     std::vector<Eigen::Triplet<double> > t;
     for(std::size_t a = 0; a < l.index.size(); ++a) {
@@ -1507,6 +1508,7 @@ struct Dynamic_nurbs_fit_result
   double rms_distance = 0;                       ///< the root mean square distance of the points to the patch
   double max_distance = 0;                       ///< the largest distance of a point to the patch
   bool converged = false;                        ///< the control points stopped moving within the tolerance
+  bool cancelled = false;                        ///< the visitor stopped the fit
 };
 
 /*!
@@ -1527,14 +1529,19 @@ struct Dynamic_nurbs_fit_result
   the control points themselves are determined only as far as the points determine them (sliding a
   surface within itself is cheap).
 
+  After each iteration the visitor (a model of `Visitor`) sees a `Step_report` (phase `"fitting"`,
+  `energy` the mean squared distance of the points to the patch, `active` the number of points);
+  returning `false` stops the fit there.
+
   \tparam PointRange a range of `GeomTraits::Point_3`
   \throws std::invalid_argument if there are fewer points than control points, a point is not
   finite, or an option is out of range.
   \throws std::runtime_error if the data leave the control points undetermined and `smoothing` is 0.
 */
-template <class PointRange, class GeomTraits>
+template <class PointRange, class GeomTraits, class Visitor = Default_visitor>
 Dynamic_nurbs_fit_result<GeomTraits> fit_dynamic_nurbs(const PointRange& points, const Tensor_product_surface_3<GeomTraits>& initial,
-                                                       const Dynamic_nurbs_fitting_parameters& options = Dynamic_nurbs_fitting_parameters())
+                                                       const Dynamic_nurbs_fitting_parameters& options = Dynamic_nurbs_fitting_parameters(),
+                                                       Visitor&& visitor = Visitor())
 {
   constexpr const char* where = "fit_dynamic_nurbs";
   internal::check_non_negative(options.smoothing, where, "smoothing");
@@ -1561,7 +1568,7 @@ Dynamic_nurbs_fit_result<GeomTraits> fit_dynamic_nurbs(const PointRange& points,
   Dynamic_nurbs_3<GeomTraits> model(initial, prm);
   model.set_data_points(points, 1.0, options.tangential_ratio);
   const double size = (hi - lo).norm();
-  Dynamic_nurbs_fit_result<GeomTraits> result{initial, 0, 0, 0, false};
+  Dynamic_nurbs_fit_result<GeomTraits> result{initial, 0, 0, 0, false, false};
   auto mean_square = [&] {
     double sum = 0;
     for(double d : model.data_squared_distances())
@@ -1574,6 +1581,16 @@ Dynamic_nurbs_fit_result<GeomTraits> fit_dynamic_nurbs(const PointRange& points,
   double ratio = options.tangential_ratio;
   model.update_closest_points();
   double error = mean_square();
+  Step_report report;
+  report.maximum_iterations = options.maximum_number_of_iterations;
+  report.active = n;
+  report.phase = "fitting";
+  const auto visit = [&] { // after each iteration; false when the visitor stops the fit
+    report.iteration = result.iterations;
+    report.energy = error;
+    result.cancelled = !internal::visit_step(visitor, report);
+    return !result.cancelled;
+  };
   for(std::size_t it = 0; it < options.maximum_number_of_iterations && !result.converged; ++it) {
     result.iterations = it + 1;
     model.set_data_tangential_ratio(ratio);
@@ -1586,6 +1603,8 @@ Dynamic_nurbs_fit_result<GeomTraits> fit_dynamic_nurbs(const PointRange& points,
       if(ratio >= 1)
         throw;
       ratio = (std::min)(1., 10 * ratio);
+      if(!visit())
+        break;
       continue;
     }
     model.set_generalized_coordinates(p);
@@ -1599,11 +1618,16 @@ Dynamic_nurbs_fit_result<GeomTraits> fit_dynamic_nurbs(const PointRange& points,
     } else {
       model.set_generalized_coordinates(before);
       model.set_data_locations(located);
-      if(ratio >= 1) // even the plain springs do not lower the distances: a (local) minimum
+      if(ratio >= 1) { // even the plain springs do not lower the distances: a (local) minimum
+        visit();
         break;
+      }
       ratio = (std::min)(1., 10 * ratio);
     }
+    if(!visit())
+      break;
   }
+  internal::visit_finish(visitor, report);
   const std::vector<double> d2 = model.data_squared_distances();
   double sum = 0, worst = 0;
   for(double d : d2) {

@@ -311,8 +311,8 @@ private:
     \cgalParamNEnd
   \cgalNamedParamsEnd
 
-  \throws std::invalid_argument if `tm` is not a triangle mesh or a parameter is out of range (`tm`
-  is unchanged).
+  \throws std::invalid_argument if `tm` is not a triangle mesh, a vertex has a coordinate that is not
+  finite, or a parameter is out of range (`tm` is unchanged).
 */
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Feature_recovery_report recover_sharp_features(TriangleMesh& tm,
@@ -336,6 +336,9 @@ Feature_recovery_report recover_sharp_features(TriangleMesh& tm,
   Feature_recovery_report report;
   if(!CGAL::is_triangle_mesh(tm))
     internal::throw_invalid_argument(where, "the mesh is not a triangle mesh");
+  for(vertex_descriptor v : vertices(tm))
+    if(!internal::is_finite_point_3(get(vpm, v)))
+      internal::throw_invalid_argument(where, "a vertex has a coordinate that is not finite");
   const double angle = double(choose_parameter(get_parameter(np, CGAL::internal_np::sharpness_angle), 40.0));
   if(!(angle >= 10 && angle <= 150))
     internal::throw_invalid_argument(where, "parameter 'sharpness_angle' must be between 10 and 150 degrees");

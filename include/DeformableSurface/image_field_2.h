@@ -84,11 +84,12 @@ public:
   }
 
   /// The image convolved with a Gaussian of standard deviation `sigma` (world units).
-  /// \throws std::invalid_argument if `sigma` is negative or not finite.
+  /// \throws std::invalid_argument if `sigma` is negative or not finite, or if `3 sigma` spans more
+  /// than 2^20 pixels along an axis.
   Image_field_2 gaussian_smoothed(double sigma) const
   {
     internal::check_non_negative(sigma, "Image_field_2::gaussian_smoothed", "sigma");
-    return Image_field_2(grid_.gaussian_smoothed(sigma));
+    return Image_field_2(grid_.gaussian_smoothed(sigma, "Image_field_2::gaussian_smoothed"));
   }
   /// The edge-stopping field `g = 1 / (1 + |grad(G_sigma * I)|^2 / lambda^2)`.
   Image_field_2 edge_stopping(double sigma, double lambda = 1) const

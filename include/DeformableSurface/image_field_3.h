@@ -274,11 +274,12 @@ public:
 
   /// The image convolved with a Gaussian of standard deviation `sigma` (world units; 0 copies), the
   /// kernel truncated at 3 sigma, the border voxels replicated.
-  /// \throws std::invalid_argument if `sigma` is negative or not finite.
+  /// \throws std::invalid_argument if `sigma` is negative or not finite, or if `3 sigma` spans more
+  /// than 2^20 voxels along an axis.
   Image_field_3 gaussian_smoothed(double sigma) const
   {
     internal::check_non_negative(sigma, "Image_field_3::gaussian_smoothed", "sigma");
-    return Image_field_3(grid_.gaussian_smoothed(sigma));
+    return Image_field_3(grid_.gaussian_smoothed(sigma, "Image_field_3::gaussian_smoothed"));
   }
 
   /// The edge-stopping field `g = 1 / (1 + |grad(G_sigma * I)|^2 / lambda^2)`, sampled at the voxels:

@@ -263,7 +263,13 @@ class Image_inflation
 {
 public:
   /// The inflation of `image` about `iso` over the width `w` (world units).
-  Image_inflation(const Image_field_3<GeomTraits>& image, double iso, double w) : image_(&image), iso_(iso), w_(w) {}
+  /// \throws std::invalid_argument if `iso` is not finite or `w` is not positive.
+  Image_inflation(const Image_field_3<GeomTraits>& image, double iso, double w) : image_(&image), iso_(iso), w_(w)
+  {
+    if(!std::isfinite(iso))
+      internal::throw_invalid_argument("Image_inflation", "parameter 'iso' must be finite");
+    internal::check_positive(w, "Image_inflation", "w");
+  }
   /// `s(p)`.
   double operator()(const typename GeomTraits::Point_3& p) const
   {
@@ -288,8 +294,12 @@ template <class GeomTraits>
 class Image_boundary_distance
 {
 public:
-  /// The distance to the iso-surface `I = iso` of `image`.
-  Image_boundary_distance(const Image_field_3<GeomTraits>& image, double iso) : image_(&image), iso_(iso) {}
+  /// The distance to the iso-surface `I = iso` of `image`. \throws std::invalid_argument if `iso` is not finite.
+  Image_boundary_distance(const Image_field_3<GeomTraits>& image, double iso) : image_(&image), iso_(iso)
+  {
+    if(!std::isfinite(iso))
+      internal::throw_invalid_argument("Image_boundary_distance", "parameter 'iso' must be finite");
+  }
   /// `|phi(p)|`.
   double operator()(const typename GeomTraits::Point_3& p) const
   {
@@ -315,7 +325,11 @@ class Point_set_inflation
 {
 public:
   /// The inflation of the points of `field` over the width `w` (world units).
-  Point_set_inflation(const Point_set_field_3<GeomTraits, ConcurrencyTag>& field, double w) : field_(&field), w_(w) {}
+  /// \throws std::invalid_argument if `w` is not positive.
+  Point_set_inflation(const Point_set_field_3<GeomTraits, ConcurrencyTag>& field, double w) : field_(&field), w_(w)
+  {
+    internal::check_positive(w, "Point_set_inflation", "w");
+  }
   /// `s(p)`.
   double operator()(const typename GeomTraits::Point_3& p) const
   {
@@ -347,8 +361,12 @@ class Point_set_boundary_distance
 {
 public:
   /// The distance to the surface sampled by the points of `field`, `w` about their spacing.
+  /// \throws std::invalid_argument if `w` is negative or not finite.
   Point_set_boundary_distance(const Point_set_field_3<GeomTraits, ConcurrencyTag>& field, double w)
-    : field_(&field), w_(w) {}
+    : field_(&field), w_(w)
+  {
+    internal::check_non_negative(w, "Point_set_boundary_distance", "w");
+  }
   /// The distance at `p`.
   double operator()(const typename GeomTraits::Point_3& p) const
   {

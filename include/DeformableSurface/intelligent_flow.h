@@ -1045,6 +1045,10 @@ private:
   Evolves the closed triangle mesh `tm` by the intelligent flow `ds/dt = F n` with the speed `speed`
   until it is stationary (see `Intelligent_flow_3`, whose named parameters it takes, plus `visitor`).
 
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+  `CGAL::Parallel_if_available_tag` (the default): the per-vertex work of `Intelligent_flow_3`; the
+  result does not depend on it.
+
   \cgalNamedParamsBegin
     \cgalParamNBegin{visitor}
       \cgalParamDescription{called after every step}
@@ -1053,13 +1057,14 @@ private:
     \cgalParamNEnd
   \cgalNamedParamsEnd
 */
-template <class TriangleMesh, class SpeedFunction, class NamedParameters = parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class TriangleMesh, class SpeedFunction,
+          class NamedParameters = parameters::Default_named_parameters>
 Intelligent_flow_status evolve_surface(TriangleMesh& tm, const SpeedFunction& speed,
                                        const NamedParameters& np = parameters::default_values())
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  Intelligent_flow_3<TriangleMesh, SpeedFunction> flow(tm, speed, np);
+  Intelligent_flow_3<TriangleMesh, SpeedFunction, ConcurrencyTag> flow(tm, speed, np);
   auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor), Default_visitor());
   return flow.run(visitor);
 }
@@ -1071,7 +1076,8 @@ Intelligent_flow_status evolve_surface(TriangleMesh& tm, const SpeedFunction& sp
   are at most about `edge_length` long (an icosahedron refined by Loop subdivision, its vertices
   projected on the sphere): a seed for `Intelligent_flow_3`.
 
-  \throws std::invalid_argument if `r` or `edge_length` is not positive or `c` not finite.
+  \throws std::invalid_argument if `r` or `edge_length` is not positive, `c` is not finite, or the
+  sphere would need more than 2^24 faces (`edge_length` below about `r / 490`); `tm` is unchanged.
 */
 template <class TriangleMesh>
 void add_seed_sphere(TriangleMesh& tm, const typename boost::property_traits<typename boost::property_map<
@@ -1082,9 +1088,13 @@ void add_seed_sphere(TriangleMesh& tm, const typename boost::property_traits<typ
   internal::check_positive(edge_length, "add_seed_sphere", "edge_length");
   if(!internal::is_finite_point_3(c))
     internal::throw_invalid_argument("add_seed_sphere", "the center must be finite");
+  // the icosahedron's edge is 1.05 r; each subdivision halves it and multiplies the 20 faces by 4
+  double faces_needed = 20;
+  for(double length = 1.05 * r; length > edge_length; length /= 2)
+    if((faces_needed *= 4) > double(1 << 24))
+      internal::throw_invalid_argument("add_seed_sphere", "parameter 'edge_length' is too small for the radius: the sphere would have more than 2^24 faces");
   TriangleMesh sphere;
   CGAL::make_icosahedron(sphere, c, r);
-  // the icosahedron's edge is 1.05 r; each subdivision halves it
   double length = 1.05 * r;
   auto vpm = get(CGAL::vertex_point, sphere);
   while(length > edge_length) {
@@ -1107,7 +1117,8 @@ void add_seed_sphere(TriangleMesh& tm, const typename boost::property_traits<typ
   Adds to `tm` the closed, outward-oriented triangulated surface of the box `box`, with edges at
   most 4/3 `edge_length`: a start shrinking onto the data for `Intelligent_flow_3`.
 
-  \throws std::invalid_argument if the box is empty or not finite or `edge_length` is not positive.
+  \throws std::invalid_argument if the box is empty or not finite, `edge_length` is not positive, or
+  the box's surface would need more than 2^24 faces of that size; `tm` is unchanged.
 */
 template <class TriangleMesh>
 void add_seed_box(TriangleMesh& tm, const CGAL::Bbox_3& box, double edge_length)
@@ -1117,6 +1128,14 @@ void add_seed_box(TriangleMesh& tm, const CGAL::Bbox_3& box, double edge_length)
   if(!(box.xmin() < box.xmax() && box.ymin() < box.ymax() && box.zmin() < box.zmax()) ||
      !std::isfinite(box.xmin() + box.xmax() + box.ymin() + box.ymax() + box.zmin() + box.zmax()))
     internal::throw_invalid_argument("add_seed_box", "the box must be finite and not flat");
+  {
+    // the faces of the surface once its edges are at most 4/3 edge_length (at least 0.6 edge_length):
+    // about its area over that of an equilateral triangle of side 0.6 edge_length
+    const double dx = box.xmax() - box.xmin(), dy = box.ymax() - box.ymin(), dz = box.zmax() - box.zmin();
+    const double area = 2 * (dx * dy + dy * dz + dz * dx), l = 0.6 * edge_length;
+    if(!(area / (0.43 * l * l) <= double(1 << 24)))
+      internal::throw_invalid_argument("add_seed_box", "parameter 'edge_length' is too small for the box: its surface would have more than 2^24 faces");
+  }
   TriangleMesh cube;
   // make_hexahedron's vertex order: the bottom face p0 p1 p2 p3 counterclockwise seen from below,
   // and the top face p4..p7 above p0, p3, p2, p1

@@ -272,10 +272,11 @@ public:
   /// @{
 
   /// One step of the evolution; `false` when the front is stationary or has vanished.
+  /// \throws std::runtime_error when the speed is not finite at a sample of the band (`phi` is unchanged).
   bool step() { return engine_.step(); }
 
   /// Steps until the front is stationary, vanishes, `number_of_iterations` steps are done or the
-  /// visitor returns `false`.
+  /// visitor returns `false`. \throws std::runtime_error as `step()`.
   Level_set_status run() { return engine_.run(visitor_); }
 
   /// Rebuilds the band as a signed distance to the current front.
@@ -432,7 +433,8 @@ public:
     the other samples take the side of the region of samples they are connected to.
 
     \tparam TriangleMesh a model of `FaceListGraph` with a `vertex_point` map of points of `GeomTraits`.
-    \throws std::invalid_argument when `tm` is empty, not a closed triangle mesh, or holds no sample.
+    \throws std::invalid_argument when `tm` is empty, not a closed triangle mesh, has a coordinate that
+    is not finite, or holds no sample.
   */
   template <class TriangleMesh>
   void initialize_from_mesh(const TriangleMesh& tm)
@@ -448,10 +450,11 @@ public:
   /// @{
 
   /// One step of the evolution; `false` when the front is stationary or has vanished.
+  /// \throws std::runtime_error when the speed is not finite at a sample of the band (`phi` is unchanged).
   bool step() { return engine_.step(); }
 
   /// Steps until the front is stationary, vanishes, `number_of_iterations` steps are done or the
-  /// visitor returns `false`.
+  /// visitor returns `false`. \throws std::runtime_error as `step()`.
   Level_set_status run() { return engine_.run(visitor_); }
 
   /// Rebuilds the band as a signed distance to the current front.

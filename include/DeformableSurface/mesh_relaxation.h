@@ -136,7 +136,8 @@ double length_of(const Vector& v)
     \cgalParamNEnd
   \cgalNamedParamsEnd
 
-  \throws std::invalid_argument if a face of the region, or next to it, is not a triangle, a length is not positive, or
+  \throws std::invalid_argument if a face of the region, or next to it, is not a triangle, a vertex of the
+  region has a coordinate that is not finite, a length is not positive, or
   `minimum_edge_length` is not below half of `maximum_edge_length` (the mesh is unchanged).
 */
 template <class TriangleMesh, class FaceRange, class NamedParameters = parameters::Default_named_parameters>
@@ -175,6 +176,10 @@ Relaxation_report relax_mesh_region(TriangleMesh& tm, const FaceRange& face_rang
         internal::throw_invalid_argument(where, "the mesh is not a triangle mesh (in the region or next to it)");
 
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_property_map(CGAL::vertex_point, tm));
+  for(face_descriptor f : face_range)
+    for(halfedge_descriptor g : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+      if(!internal::is_finite_point_3(get(vpm, target(g, tm))))
+        internal::throw_invalid_argument(where, "a vertex of the region has a coordinate that is not finite");
   const auto fixed = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained), internal::No_vertex_tags());
   auto locked = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained), internal::No_edge_tags());
   auto observer = choose_parameter(get_parameter(np, internal_np::edge_split_visitor), internal::No_split_observer());

@@ -83,7 +83,8 @@ double edge_concavity(typename boost::graph_traits<Mesh>::halfedge_descriptor h,
          markers for faces that no marker reaches
   \param np `vertex_point_map`, as in CGAL
 
-  \throws std::invalid_argument if `markers` is empty or holds a vertex twice or an isolated vertex.
+  \throws std::invalid_argument if `markers` is empty or holds a vertex twice, an isolated vertex or
+  a vertex that is not in `tm`, or if a vertex of `tm` has a coordinate that is not finite.
 */
 template <class TriangleMesh, class VertexRange, class FacePatchMap,
           class NamedParameters = parameters::Default_named_parameters>
@@ -104,7 +105,13 @@ Segmentation_report marker_controlled_segmentation(const TriangleMesh& tm, const
   std::vector<vertex_descriptor> seeds(std::begin(markers), std::end(markers));
   if(seeds.empty())
     internal::throw_invalid_argument(where, "no marker given");
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  for(vertex_descriptor v : vertices(tm))
+    if(!internal::is_finite_point_3(get(vpm, v)))
+      internal::throw_invalid_argument(where, "a vertex has a coordinate that is not finite");
   for(std::size_t i = 0; i < seeds.size(); ++i) {
+    if(std::size_t(get(vim, seeds[i])) >= num_vertices(tm))
+      internal::throw_invalid_argument(where, "marker " + std::to_string(i) + " is not a vertex of the mesh");
     for(std::size_t j = 0; j < i; ++j)
       if(seeds[i] == seeds[j])
         internal::throw_invalid_argument(where, "marker " + std::to_string(i) + " repeats marker " + std::to_string(j));

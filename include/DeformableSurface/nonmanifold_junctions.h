@@ -6,6 +6,7 @@
 /// Non-manifold surfaces kept as manifold sheets plus a junction record: the curves along which
 /// sheets meet, welding into a polygon soup, and the topology of such a soup.
 
+#include <DeformableSurface/internal/checks.h>
 #include <DeformableSurface/internal/union_find.h>
 
 #include <CGAL/Dynamic_property_map.h>
@@ -326,6 +327,8 @@ Soup_topology welded_topology(const FaceGraph& tm, const JunctionRange& junction
       \cgalParamDefault{`17`}
     \cgalParamNEnd
   \cgalNamedParamsEnd
+  \throws std::invalid_argument if a vertex has a coordinate that is not finite (nothing is written),
+  or as `weld_junctions()`.
 */
 template <class FaceGraph, class JunctionRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
 bool write_nonmanifold_soup(const std::string& filename, const FaceGraph& tm, const JunctionRange& junctions,
@@ -335,6 +338,9 @@ bool write_nonmanifold_soup(const std::string& filename, const FaceGraph& tm, co
   std::vector<Point> points;
   std::vector<std::vector<std::size_t> > polygons;
   weld_junctions(tm, junctions, points, polygons);
+  for(const Point& p : points)
+    if(!internal::is_finite_point_3(p))
+      throw std::invalid_argument("write_nonmanifold_soup(): a vertex has a coordinate that is not finite");
   const int precision = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::stream_precision), 17);
   return CGAL::IO::write_polygon_soup(filename, points, polygons, CGAL::parameters::stream_precision(precision));
 }

@@ -44,7 +44,8 @@ namespace Deformable_surface {
   \tparam ParametricSurface a model of `ParametricSurface_3`
   \tparam TriangleMesh a model of `MutableFaceGraph` whose point type is the surface's `Point_3`
 
-  \throws std::invalid_argument if a resolution is 0, is below 3 along a direction that closes
+  \throws std::invalid_argument if a resolution is 0 or `resolution_u * resolution_v` is above 2^28,
+  is below 3 along a direction that closes
   (periodic or welded), or is below 2 along a direction with a pole at both ends; if a point of the
   surface is not finite; or if the result would not be a valid, non-empty polygon mesh. `tm` is then
   left empty.
@@ -68,6 +69,8 @@ std::size_t tessellate_parametric_surface(const ParametricSurface& surface, Tria
   };
   closed_needs_3(pu, resolution_u, "u", "periodic");
   closed_needs_3(pv, resolution_v, "v", "periodic");
+  if(double(resolution_u) * double(resolution_v) > double(std::size_t(1) << 28))
+    internal::throw_invalid_argument(where, "the resolutions are too large (more than 2^28 grid cells)");
   const std::size_t cu = pu ? resolution_u : resolution_u + 1, cv = pv ? resolution_v : resolution_v + 1;
   const auto du = surface.domain_u(), dv = surface.domain_v();
   std::vector<Point_3> points(cu * cv);

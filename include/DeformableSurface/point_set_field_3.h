@@ -229,6 +229,8 @@ public:
   template <class OutputIterator>
   OutputIterator nearest_neighbors(const Point_3& q, std::size_t k, OutputIterator out) const
   {
+    if(k == 0)
+      return out;
     Knn search(*tree_, q, static_cast<unsigned int>((std::min)(k, size())), FT(0), true, distance());
     for(auto it = search.begin(); it != search.end(); ++it)
       *out++ = input_of_[it->first];
@@ -261,8 +263,11 @@ public:
   Tangent_plane tangent_plane(const Point_3& q) const { return tangent_plane(q, k_); }
 
   /// The tangent plane of the `k` data points nearest to `q` (`k` is capped to `size()`).
+  /// \throws std::invalid_argument if `k` is 0.
   Tangent_plane tangent_plane(const Point_3& q, std::size_t k) const
   {
+    if(k == 0)
+      internal::throw_invalid_argument("Point_set_field_3::tangent_plane", "parameter 'k' must be at least 1");
     k = (std::min)(k, size());
     Knn search(*tree_, q, static_cast<unsigned int>(k), FT(0), true, distance());
     return fit_plane(search);
@@ -417,9 +422,12 @@ public:
     midpoint that is not collinear with them (the triangle's smallest angle above 1 degree), all
     three distinct. Returns `false` when no such triangle exists among the `max_candidates`
     nearest points (then `out` is unchanged).
+    \throws std::invalid_argument if `first` is not the index of a data point.
   */
   bool seed_triangle(size_type first, std::array<size_type, 3>& out, std::size_t max_candidates = 64) const
   {
+    if(first >= size())
+      internal::throw_invalid_argument("Point_set_field_3::seed_triangle", "parameter 'first' is not the index of a data point");
     const std::size_t m = (std::min)(max_candidates, size());
     std::vector<size_type> near;
     nearest_neighbors(point(first), m, std::back_inserter(near));

@@ -1068,7 +1068,11 @@ public:
         internal::throw_invalid_argument(where, "observation " + std::to_string(k) + " is not finite");
       x_.segment<3>(Eigen::Index(3 * k)) << CGAL::to_double(o.point.x()), CGAL::to_double(o.point.y()),
         CGAL::to_double(o.point.z());
-      j_.middleRows(Eigen::Index(3 * k), 3) = Eigen::MatrixXd(nurbs_.jacobian(o.patch, o.u, o.v)); // checks the location
+      try {
+        j_.middleRows(Eigen::Index(3 * k), 3) = Eigen::MatrixXd(nurbs_.jacobian(o.patch, o.u, o.v)); // checks the location
+      } catch(const std::invalid_argument& e) {
+        internal::throw_invalid_argument(where, "observation " + std::to_string(k) + ": " + e.what());
+      }
     }
     data_ = data;
     prior_ = Gaussian_prior(Eigen::VectorXd::Zero(n), symmetric(Eigen::MatrixXd(nurbs_.stiffness_matrix())));

@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <stdexcept>
@@ -410,10 +411,14 @@ private:
   first frame's report then has no correspondence. Otherwise `tm` is the surface before the first
   frame. The named parameters are those of `Surface_tracker_3`, and:
 
+  \tparam ConcurrencyTag the concurrency tag of the flows (`Surface_tracker_3`, `evolve_surface()`);
+  the result does not depend on it.
+
   \cgalNamedParamsBegin
     \cgalParamNBegin{visitor}
-      \cgalParamDescription{called after every step of the flow of every frame; returning `false`
-        stops the sequence}
+      \cgalParamDescription{called after every step of the flow of the segmentation (when `tm` is
+        empty) and of every frame; returning `false` stops the sequence there (during the
+        segmentation: `tm` is the surface segmented so far, and no frame is tracked)}
       \cgalParamType{a model of `Visitor`}
       \cgalParamDefault{`Default_visitor`}
     \cgalParamNEnd
@@ -423,7 +428,7 @@ private:
   first frame has no voxel above `iso`, or what `Surface_tracker_3` throws (`tm` is unchanged
   when the error is found before the first frame).
 */
-template <class ImageRange, class TriangleMesh, class OutputIterator,
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class ImageRange, class TriangleMesh, class OutputIterator,
           class NamedParameters = parameters::Default_named_parameters>
 Shape_tracking_status track_surface(const ImageRange& frames, double iso, TriangleMesh& tm, OutputIterator out,
                                     const NamedParameters& np = parameters::default_values())
@@ -438,7 +443,12 @@ Shape_tracking_status track_surface(const ImageRange& frames, double iso, Triang
     internal::throw_invalid_argument(where, "parameter 'iso' must be finite");
   auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor), Default_visitor());
   Shape_tracking_status status;
-  bool segmented = false;
+  bool segmented = false, go_on = true;
+  // the caller's visitor, and whether it asked to stop
+  auto stop_aware = [&](const Step_report& r) {
+    go_on = internal::visit_step(visitor, r);
+    return go_on;
+  };
   if(is_empty(tm)) {
     const auto& first = *std::begin(frames);
     const auto& sp = first.spacing();
@@ -453,22 +463,23 @@ Shape_tracking_status track_surface(const ImageRange& frames, double iso, Triang
       add_seed_sphere(seeded, s.center(), std::sqrt(CGAL::to_double(s.squared_radius())), (std::min)(h, std::sqrt(CGAL::to_double(s.squared_radius()))));
     const double v = double(choose_parameter(get_parameter(np, internal_np::velocity), 1.0));
     internal::check_positive(v, where, "velocity");
-    evolve_surface(seeded, make_image_surface_speed(first, iso, v, voxel),
-                   parameters::target_edge_length(h, parameters::domain(first.bbox(), CGAL::parameters::sharpness_angle(0.0))));
+    evolve_surface<ConcurrencyTag>(seeded, make_image_surface_speed(first, iso, v, voxel),
+                                   parameters::target_edge_length(h, parameters::domain(first.bbox(),
+                                     CGAL::parameters::sharpness_angle(0.0).visitor(std::ref(stop_aware)))));
     // a compact copy (a surface mesh keeps the elements that the flow removed)
     TriangleMesh compact;
     CGAL::copy_face_graph(seeded, compact);
     tm = compact;
     segmented = true;
+    if(!go_on) {
+      status.cancelled = true;
+      status.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return status;
+    }
   }
-  Surface_tracker_3<TriangleMesh> tracker(tm, np);
+  Surface_tracker_3<TriangleMesh, ConcurrencyTag> tracker(tm, np);
   bool first = true;
   for(const auto& frame : frames) {
-    bool go_on = true;
-    auto stop_aware = [&](const Step_report& r) {
-      go_on = internal::visit_step(visitor, r);
-      return go_on;
-    };
     Tracked_frame f = tracker.track(frame, iso, stop_aware);
     if(first && segmented)
       f.correspondence = false;

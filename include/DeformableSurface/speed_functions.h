@@ -312,8 +312,12 @@ public:
   /// `terms()` reads the position of the front point only when those of `F1` and `F2` do.
   static constexpr bool terms_depend_on_position_only =
     internal::Terms_depend_on_position_only<Speed1>::value && internal::Terms_depend_on_position_only<Speed2>::value;
-  /// `a F1 + b F2`.
-  Sum_speed(Speed1 f1, Speed2 f2, double a = 1, double b = 1) : f1_(std::move(f1)), f2_(std::move(f2)), a_(a), b_(b) {}
+  /// `a F1 + b F2`. \throws std::invalid_argument if `a` or `b` is not finite.
+  Sum_speed(Speed1 f1, Speed2 f2, double a = 1, double b = 1) : f1_(std::move(f1)), f2_(std::move(f2)), a_(a), b_(b)
+  {
+    if(!std::isfinite(a) || !std::isfinite(b))
+      internal::throw_invalid_argument("Sum_speed", "parameters 'a' and 'b' must be finite");
+  }
   /// `a F1(q) + b F2(q)`.
   template <class FrontPoint>
   double operator()(const FrontPoint& q) const { return a_ * f1_(q) + b_ * f2_(q); }

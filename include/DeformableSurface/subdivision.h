@@ -514,6 +514,9 @@ void run_tagged_subdivision(Mesh& m, const NamedParameters& np, const char* wher
   using Corners = std::decay_t<decltype(corners)>;
   if(!Quads && !CGAL::is_triangle_mesh(m))
     throw_invalid_argument(where, "the mesh is not a triangle mesh");
+  for(auto v : vertices(m))
+    if(!is_finite_point_3(get(vpm, v)))
+      throw_invalid_argument(where, "a vertex has a coordinate that is not finite");
   auto observer = choose_parameter(get_parameter(np, Deformable_surface::internal_np::edge_split_visitor),
                                    No_split_observer());
   auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor), Default_visitor());
@@ -591,7 +594,8 @@ struct Butterfly_adapter : Modified_butterfly_mask_3<Mesh, VPM>
     \cgalParamNEnd
   \cgalNamedParamsEnd
 
-  \throws std::invalid_argument if `tm` is not a triangle mesh (the mesh is unchanged).
+  \throws std::invalid_argument if `tm` is not a triangle mesh or a vertex has a coordinate that is
+  not finite (the mesh is unchanged).
 */
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 void piecewise_smooth_loop_subdivision(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
@@ -624,7 +628,8 @@ void piecewise_smooth_loop_subdivision(TriangleMesh& tm, const NamedParameters& 
     \cgalParamNEnd
   \cgalNamedParamsEnd
 
-  \throws std::invalid_argument if `tm` is not a triangle mesh (the mesh is unchanged).
+  \throws std::invalid_argument if `tm` is not a triangle mesh or a vertex has a coordinate that is
+  not finite (the mesh is unchanged).
 */
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 void modified_butterfly_subdivision(TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
@@ -669,6 +674,8 @@ void modified_butterfly_subdivision(TriangleMesh& tm, const NamedParameters& np 
       \cgalParamDefault{none}
     \cgalParamNEnd
   \cgalNamedParamsEnd
+
+  \throws std::invalid_argument if a vertex has a coordinate that is not finite (the mesh is unchanged).
 */
 template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
 void crease_catmull_clark_subdivision(PolygonMesh& pm, const NamedParameters& np = parameters::default_values())
@@ -683,7 +690,8 @@ void crease_catmull_clark_subdivision(PolygonMesh& pm, const NamedParameters& np
   from flat by more than `angle_degrees` (the angle between the normals of its two faces), and
   returns their number. Other edges are set to `false`.
 
-  \throws std::invalid_argument unless `0 <= angle_degrees <= 180`.
+  \throws std::invalid_argument unless `0 <= angle_degrees <= 180`, or if a vertex has a coordinate
+  that is not finite.
 */
 template <class TriangleMesh, class EdgeSharpMap, class NamedParameters = parameters::Default_named_parameters>
 std::size_t sharp_edges_by_dihedral_angle(const TriangleMesh& tm, double angle_degrees, EdgeSharpMap sharp,
@@ -695,6 +703,9 @@ std::size_t sharp_edges_by_dihedral_angle(const TriangleMesh& tm, double angle_d
   using parameters::get_parameter;
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm));
+  for(auto v : vertices(tm))
+    if(!internal::is_finite_point_3(get(vpm, v)))
+      internal::throw_invalid_argument("sharp_edges_by_dihedral_angle", "a vertex has a coordinate that is not finite");
   const double cos_limit = std::cos(angle_degrees * CGAL_PI / 180);
   std::size_t count = 0;
   for(auto e : edges(tm)) {

@@ -496,7 +496,7 @@ public:
 private:
   // ---------------------------------------------------------------- construction helpers
   template <class PointRange, class NamedParameters>
-  static const PointRange& checked_points(const PointRange& points, const TriangleMesh& tm, const NamedParameters&)
+  static const PointRange& checked_points(const PointRange& points, const TriangleMesh& tm, const NamedParameters& np)
   {
     constexpr const char* where = "Tangential_flow_reconstruction_3";
     if(!CGAL::is_empty(tm))
@@ -504,6 +504,16 @@ private:
     const std::size_t n = static_cast<std::size_t>(std::distance(std::begin(points), std::end(points)));
     if(n < 3)
       internal::throw_invalid_argument(where, "at least 3 points are needed, got " + std::to_string(n));
+    // checked here too, so that the message names this class rather than its point-set field
+    if(parameters::choose_parameter(parameters::get_parameter(np, internal_np::number_of_neighbors), std::size_t(10)) < 3)
+      internal::throw_invalid_argument(where, "parameter 'number_of_neighbors' must be at least 3");
+    const auto point_map = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>::get_const_point_map(points, np);
+    std::size_t i = 0;
+    for(const auto& item : points) {
+      if(!internal::is_finite_point_3(get(point_map, item)))
+        internal::throw_invalid_argument(where, "point " + std::to_string(i) + " has a coordinate that is not finite");
+      ++i;
+    }
     return points;
   }
 

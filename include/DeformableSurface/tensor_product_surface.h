@@ -148,9 +148,12 @@ public:
     Evaluates the `p + 1` functions that may be non-zero at `u` (clamped to the domain) and their
     derivatives up to order `derivatives`: `values(k, j)` is the `k`-th derivative of function
     `first + j` (taken modulo `number_of_functions()` for a periodic basis). Returns `first`.
+    \throws std::invalid_argument if `u` is NaN.
   */
   std::size_t evaluate(double u, int derivatives, Eigen::MatrixXd& values) const
   {
+    if(std::isnan(u))
+      internal::throw_invalid_argument("B_spline_basis::evaluate", "the parameter is not finite");
     const auto dom = domain();
     u = std::clamp(u, dom.first, dom.second);
     const std::size_t span = find_span(u);

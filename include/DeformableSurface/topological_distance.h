@@ -5,6 +5,7 @@
 /// \file topological_distance.h
 /// Shortest edge-path ("topological") distances over a mesh, from one source or many.
 
+#include <DeformableSurface/internal/checks.h>
 #include <DeformableSurface/named_parameters.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -114,6 +115,8 @@ struct Edge_length_in_region
   \cgalNamedParamsEnd
 
   \returns the largest finite distance (0 without sources).
+  \throws std::invalid_argument if a source is not a vertex of `tm` or a vertex has a coordinate that
+  is not finite (`distances` is unchanged).
 */
 template <class TriangleMesh, class VertexRange, class VertexDistanceMap,
           class NamedParameters = parameters::Default_named_parameters>
@@ -133,14 +136,24 @@ double topological_distances(const TriangleMesh& tm, const VertexRange& sources,
   using Weight = internal::Edge_length_in_region<TriangleMesh, std::decay_t<decltype(vpm)>, std::decay_t<decltype(region)> >;
   const Weight weight{&tm, vpm, region};
 
+  constexpr const char* where = "topological_distances";
+  for(vertex_descriptor v : vertices(tm)) {
+    const auto& p = get(vpm, v); // read by operator[], as Edge_length_in_region does (any point type)
+    if(!internal::is_finite_number(p[0]) || !internal::is_finite_number(p[1]) || !internal::is_finite_number(p[2]))
+      internal::throw_invalid_argument(where, "a vertex has a coordinate that is not finite");
+  }
+  std::vector<vertex_descriptor> seeds;
+  for(vertex_descriptor s : sources) {
+    if(std::size_t(get(vim, s)) >= num_vertices(tm))
+      internal::throw_invalid_argument(where, "a source is not a vertex of the mesh");
+    seeds.push_back(s);
+  }
+
   constexpr double inf = std::numeric_limits<double>::infinity();
   std::vector<double> d(num_vertices(tm), inf);
   const auto dmap = boost::make_iterator_property_map(d.data(), vim);
-  std::vector<vertex_descriptor> seeds;
-  for(vertex_descriptor s : sources) {
+  for(vertex_descriptor s : seeds)
     put(dmap, s, 0.0);
-    seeds.push_back(s);
-  }
   if(!seeds.empty()) {
     boost::two_bit_color_map<std::decay_t<decltype(vim)> > color(num_vertices(tm), vim);
     boost::dijkstra_shortest_paths_no_init(tm, seeds.begin(), seeds.end(), boost::dummy_property_map(), dmap, weight,

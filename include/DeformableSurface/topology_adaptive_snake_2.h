@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -160,7 +161,8 @@ public:
     \cgalNamedParamsEnd
 
     \throws std::invalid_argument when a contour has fewer than 3 points or a point is not
-    finite, there is no contour, a contour leaves the `domain`, or a parameter is out of range.
+    finite, there is no contour, a contour leaves the `domain`, the grid of the `domain` would have
+    more than 2^26 cells, or a parameter is out of range.
   */
   template <class ContourRange, class NamedParameters = parameters::Default_named_parameters>
   Topology_adaptive_snake_2(const ContourRange& contours, const ScalarField& potential,
@@ -201,6 +203,9 @@ public:
     if(!(domain_.xmax() - domain_.xmin() >= 3 * h_ && domain_.ymax() - domain_.ymin() >= 3 * h_) ||
        !std::isfinite(domain_.xmin() + domain_.xmax() + domain_.ymin() + domain_.ymax()))
       internal::throw_invalid_argument(where_, "the domain must be finite and at least 3 grid cells wide");
+    const double cells = ((domain_.xmax() - domain_.xmin()) / h_ + 1) * ((domain_.ymax() - domain_.ymin()) / h_ + 1);
+    if(!(cells <= double(std::size_t(1) << 26)))
+      internal::throw_invalid_argument(where_, "the grid would have more than 2^26 cells: increase 'grid_spacing' (or give a smaller 'domain')");
     nx_ = std::size_t((domain_.xmax() - domain_.xmin()) / h_) + 1;
     ny_ = std::size_t((domain_.ymax() - domain_.ymin()) / h_) + 1;
     for(std::size_t c = 0; c < input.size(); ++c)
@@ -209,8 +214,13 @@ public:
         if(std::isfinite(x) && std::isfinite(y) && !(x > domain_.xmin() && x < domain_.xmax() && y > domain_.ymin() && y < domain_.ymax()))
           internal::throw_invalid_argument(where_, "contour " + std::to_string(c) + " leaves the domain");
       }
-    for(const Contour& c : input)
-      snakes_.push_back(make_snake(c)); // (checks the points and the weights)
+    for(std::size_t c = 0; c < input.size(); ++c) {
+      try {
+        snakes_.push_back(make_snake(input[c])); // (checks the points and the weights)
+      } catch(const std::invalid_argument& e) {
+        internal::throw_invalid_argument(where_, "contour " + std::to_string(c) + ": " + e.what());
+      }
+    }
   }
 
   /// \name Access
@@ -257,12 +267,18 @@ public:
   /*!
     One deformation step of every snake, followed by a reparameterization every
     `reparameterization_period` steps; returns `false` when the contours are stationary or vanished.
-    \throws std::runtime_error as `Active_contour_2::step()`.
+    \throws std::runtime_error as `Active_contour_2::step()` (the message names this class; the snakes
+    before the one that failed have moved).
   */
   bool step()
   {
-    for(Snake& s : snakes_)
-      s.step();
+    for(Snake& s : snakes_) {
+      try {
+        s.step();
+      } catch(const std::runtime_error& e) {
+        throw std::runtime_error(std::string(where_) + "::step: " + e.what());
+      }
+    }
     ++status_.steps;
     if(status_.steps % period_ == 0) {
       reparameterize();

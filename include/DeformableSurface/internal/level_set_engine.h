@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -253,6 +254,15 @@ public:
       if(!terms_cached_)
         terms_cache_.resize(n);
     parallel_for<ConcurrencyTag>(n, [&](std::size_t i) { evaluate(i); }, 256);
+    for(std::size_t i = 0; i < n; ++i)
+      if(!std::isfinite(rate_[i])) {
+        // phi is unchanged: the step is not taken
+        const auto p = position(unravel(band_[i]));
+        std::string at;
+        for(int a = 0; a < D; ++a)
+          at += (a ? ", " : "") + std::to_string(p[a]);
+        throw std::runtime_error(std::string(where_) + ": the speed is not finite at the sample (" + at + ")");
+      }
     terms_cached_ = true;
     double max_bound = 0;
     for(std::size_t i = 0; i < n; ++i)
@@ -481,7 +491,12 @@ private:
     }
     // the curvature term is a diffusion with coefficient |b| (2D) or |b| / 2 (3D)
     const double diffusion = std::abs(b) * (D == 3 ? 0.5 : 1.0);
-    rate_[i] = std::isfinite(rate) ? rate : 0;
+    bool finite_speed = std::isfinite(propagation) && std::isfinite(b);
+    for(int a = 0; a < D; ++a)
+      finite_speed = finite_speed && std::isfinite(advection[a]);
+    // a speed that is not finite is reported by step() (NaN here); a finite speed whose rate
+    // overflows does not move the sample
+    rate_[i] = !finite_speed ? std::numeric_limits<double>::quiet_NaN() : (std::isfinite(rate) ? rate : 0);
     const double bound = speed_bound / hmin_ + 2 * D * diffusion / (hmin_ * hmin_);
     bound_[i] = std::isfinite(bound) ? bound : 0;
   }

@@ -84,7 +84,7 @@ class Mesh_signed_distance_3
 
 public:
   Mesh_signed_distance_3(const TriangleMesh& tm, VertexPointMap vpm, const char* where)
-    : tm_(checked(tm, where)), vpm_(vpm), tree_(faces(tm).first, faces(tm).second, tm, vpm), side_(tree_)
+    : tm_(checked(tm, vpm, where)), vpm_(vpm), tree_(faces(tm).first, faces(tm).second, tm, vpm), side_(tree_)
   {
     tree_.accelerate_distance_queries();
   }
@@ -156,12 +156,15 @@ public:
   }
 
 private:
-  static const TriangleMesh& checked(const TriangleMesh& tm, const char* where)
+  static const TriangleMesh& checked(const TriangleMesh& tm, const VertexPointMap& vpm, const char* where)
   {
     if(faces(tm).empty())
       throw_invalid_argument(where, "the mesh is empty");
     if(!CGAL::is_triangle_mesh(tm) || !CGAL::is_closed(tm))
       throw_invalid_argument(where, "the mesh must be a closed triangle mesh");
+    for(auto v : vertices(tm))
+      if(!is_finite_point_3(get(vpm, v)))
+        throw_invalid_argument(where, "a vertex of the mesh has a coordinate that is not finite");
     return tm;
   }
 

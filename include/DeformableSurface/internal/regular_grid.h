@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,6 +42,8 @@ public:
       check_positive(spacing_[a], where, "spacing");
       if(!std::isfinite(origin_[a]))
         throw_invalid_argument(where, "the origin is not finite");
+      if(dims_[a] > std::numeric_limits<std::size_t>::max() / n)
+        throw_invalid_argument(where, "the dimensions are too large (their product overflows)");
       n *= dims_[a];
     }
     if(values_.size() != n)
@@ -193,12 +196,16 @@ public:
   }
 
   /// Separable Gaussian smoothing with standard deviation `sigma` (world units) on every axis; the
-  /// kernel is truncated at 3 sigma and normalised, the border samples are replicated.
-  Regular_grid gaussian_smoothed(double sigma) const
+  /// kernel is truncated at 3 sigma and normalised, the border samples are replicated. Throws when
+  /// 3 sigma spans more than 2^20 samples along an axis.
+  Regular_grid gaussian_smoothed(double sigma, const char* where) const
   {
     Regular_grid r = *this;
     if(sigma == 0)
       return r;
+    for(int a = 0; a < D; ++a)
+      if(!(3 * sigma / spacing_[a] <= double(1 << 20)))
+        throw_invalid_argument(where, "parameter 'sigma' is too large for the spacing (3 sigma spans more than 2^20 samples)");
     std::vector<double> line, out;
     for(int a = 0; a < D; ++a) {
       const double s = sigma / spacing_[a];
@@ -287,7 +294,7 @@ Regular_grid<D> edge_stopping_grid(const Regular_grid<D>& image, double sigma, d
   check_non_negative(sigma, where, "sigma");
   check_positive(lambda, where, "lambda");
   const double inv_l2 = 1.0 / (lambda * lambda);
-  return image.gaussian_smoothed(sigma).map_with_gradient([inv_l2](double, const std::array<double, D>& g) {
+  return image.gaussian_smoothed(sigma, where).map_with_gradient([inv_l2](double, const std::array<double, D>& g) {
     double n2 = 0;
     for(int a = 0; a < D; ++a)
       n2 += g[a] * g[a];
@@ -302,7 +309,7 @@ Regular_grid<D> potential_grid(const Regular_grid<D>& image, double sigma, doubl
   check_non_negative(sigma, where, "sigma");
   if(!std::isfinite(c))
     throw_invalid_argument(where, "parameter 'c' must be finite");
-  return image.gaussian_smoothed(sigma).map_with_gradient([c](double, const std::array<double, D>& g) {
+  return image.gaussian_smoothed(sigma, where).map_with_gradient([c](double, const std::array<double, D>& g) {
     double n2 = 0;
     for(int a = 0; a < D; ++a)
       n2 += g[a] * g[a];
