@@ -1,18 +1,17 @@
 #!/usr/bin/env bash
 # Sets everything up, builds the documentation (doxygen, warnings are errors), and runs the whole
-# test suite through ctest; with DS_SANITIZERS=1, then builds the tests again at -O1 under
-# AddressSanitizer and UndefinedBehaviorSanitizer (a second tree, build-asan/) and runs them
-# there: any report fails.
+# test suite through ctest; then builds the tests again at -O1 under AddressSanitizer and
+# UndefinedBehaviorSanitizer (a second tree, build-asan/) and runs them there: any report fails.
 #
 # Environment: DS_JOBS        parallel jobs (default 2)
-#              DS_SANITIZERS  1 for the sanitizer run (default 0 until its first full run is clean)
+#              DS_SANITIZERS  0 to skip the sanitizer run (default 1)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$root/scripts/setup.sh"
 cmake --build "$root/build" --target doc
 (cd "$root/build" && ctest --output-on-failure -j "${DS_JOBS:-2}")
 
-if [ "${DS_SANITIZERS:-0}" != 0 ]; then
+if [ "${DS_SANITIZERS:-1}" != 0 ]; then
   echo "test: the test suite under AddressSanitizer and UndefinedBehaviorSanitizer (build-asan/)" >&2
   export CCACHE_DIR=${CCACHE_DIR:-$HOME/.ccache}
   cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Release -DDS_SANITIZE=ON \
