@@ -3,7 +3,10 @@
 # as CSV under build/bench/. bench_reconstruction's table also holds Open3D's reconstructions of
 # the same clouds (scripts/bench_open3d.py; Debian's python3-open3d, installed here if missing);
 # bench_level_set's holds ITK's and scikit-image's segmentations (scripts/bench_level_set.sh),
-# bench_snake's scikit-image's active_contour (scripts/bench_snake.sh).
+# bench_snake's scikit-image's active_contour (scripts/bench_snake.sh). bench_robustness runs the
+# reconstructions on spoiled clouds (about 40 minutes on two cores: several runs stop at 300 s);
+# bench_scale runs last, at 1M and 5M points / vertices by default (the better part of an hour;
+# DS_BENCH_SCALE_SIZES=100000,500000 for a quick run).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 DS_CMAKE_ARGS="${DS_CMAKE_ARGS:-} -DDS_BUILD_BENCHMARKS=ON" bash "$root/scripts/setup.sh"
@@ -15,6 +18,7 @@ for b in "$root"/build/bin/bench_*; do
   [ "$name" = bench_reconstruction ] && continue # below, with its Open3D peers
   [ "$name" = bench_level_set ] && continue      # below, with its ITK and scikit-image peers
   [ "$name" = bench_snake ] && continue          # below, with its scikit-image peer
+  [ "$name" = bench_scale ] && continue          # last: the longest
   echo "== $name" >&2
   "$b" --csv "$out/$name.csv"
 done
@@ -55,5 +59,9 @@ fi
 if [ -x "$root/build/bin/bench_snake" ]; then
   echo "== bench_snake" >&2
   DS_SKIP_SETUP=1 bash "$root/scripts/bench_snake.sh"
+fi
+if [ -x "$root/build/bin/bench_scale" ]; then
+  echo "== bench_scale" >&2
+  "$root/build/bin/bench_scale" --sizes "${DS_BENCH_SCALE_SIZES:-1000000,5000000}" --csv "$out/bench_scale.csv"
 fi
 echo "bench: tables in $out" >&2

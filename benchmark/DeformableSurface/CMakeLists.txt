@@ -2,6 +2,8 @@
 ds_add_program(bench_point_set_field)
 ds_add_program(bench_subdivision)
 ds_add_program(bench_reconstruction)
+ds_add_program(bench_robustness)
+ds_add_program(bench_scale)
 ds_add_program(bench_level_set)
 ds_add_program(bench_image_surface)
 ds_add_program(bench_snake)

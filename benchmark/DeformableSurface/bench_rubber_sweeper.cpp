@@ -112,19 +112,10 @@ int main(int argc, char** argv)
       ds_bench::reset_peak_resident();
       std::cerr << c.name << ": " << num_vertices(m) << " vertices\n";
       // the handle: the vertex farthest along x; a bent trajectory about a fifth of the mesh long
-      CGAL::Bbox_3 box;
-      VD h = *vertices(m).begin();
-      for(VD v : vertices(m)) {
-        box += m.point(v).bbox();
-        if(m.point(v).x() > m.point(h).x())
-          h = v;
-      }
-      const double size = std::max({box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin()});
-      const Point p0 = m.point(h);
-      const DS::Cubic_spline_trajectory_3<K> path(
-        std::vector<Point>{p0, p0 + K::Vector_3(0.1 * size, 0.05 * size, 0), p0 + K::Vector_3(0.15 * size, 0.15 * size, 0.05 * size)});
-      const DS::Cubic_spline_trajectory_3<K> path2(
-        std::vector<Point>{p0, p0 + K::Vector_3(0.1 * size, -0.05 * size, 0), p0 + K::Vector_3(0.15 * size, -0.15 * size, 0.05 * size)});
+      const ds_bench::Sweeper_handle<Mesh> handle = ds_bench::sweeper_handle(m);
+      const VD h = handle.vertex;
+      const DS::Cubic_spline_trajectory_3<K> path(handle.trajectory(1));
+      const DS::Cubic_spline_trajectory_3<K> path2(handle.trajectory(-1));
 
       DS::Rubber_sweeper_deformation_3<Mesh, Mesh::Property_map<VD, Point>, CGAL::Sequential_tag> sequential(m);
       sequential.add_handle(h, path, DS::parameters::index_factor(3.0));
@@ -159,7 +150,7 @@ int main(int argc, char** argv)
         for(VD v : vertices(m)) {
           const double g = get(geodesic, v), d = sequential.distance_to_handle(0, v);
           heat_failed = heat_failed || !(g < 1e300);
-          if(g > 0.05 * size && g < 1e300 && std::isfinite(d))
+          if(g > 0.05 * handle.size && g < 1e300 && std::isfinite(d))
             r.push_back(d / g);
         }
         std::sort(r.begin(), r.end());

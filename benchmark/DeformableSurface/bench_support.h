@@ -10,6 +10,8 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/Kernel/global_functions.h>
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/Bbox_3.h>
+#include <CGAL/boost/graph/properties.h>
 
 #include <algorithm>
 #include <array>
@@ -32,6 +34,40 @@
 #include <vector>
 
 namespace ds_bench {
+
+// The rubber sweepers' benchmark handle of a mesh: the vertex farthest along x, the mesh's largest
+// side, and the control points of a bent trajectory about a fifth of it long from the handle (`bend`
+// +1 or -1: towards +y or -y).
+template <class Mesh>
+struct Sweeper_handle
+{
+  using Point = typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::const_type>::value_type;
+  typename boost::graph_traits<Mesh>::vertex_descriptor vertex;
+  double size = 0;
+  std::vector<Point> trajectory(double bend = 1) const
+  {
+    using Vector = typename CGAL::Kernel_traits<Point>::Kernel::Vector_3;
+    return {p0, p0 + Vector(0.1 * size, bend * 0.05 * size, 0), p0 + Vector(0.15 * size, bend * 0.15 * size, 0.05 * size)};
+  }
+  Point p0;
+};
+
+template <class Mesh>
+Sweeper_handle<Mesh> sweeper_handle(const Mesh& m)
+{
+  Sweeper_handle<Mesh> out;
+  const auto vpm = get(CGAL::vertex_point, m);
+  CGAL::Bbox_3 box;
+  out.vertex = *vertices(m).begin();
+  for(auto v : vertices(m)) {
+    box += get(vpm, v).bbox();
+    if(get(vpm, v).x() > get(vpm, out.vertex).x())
+      out.vertex = v;
+  }
+  out.size = (std::max)({box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin()});
+  out.p0 = get(vpm, out.vertex);
+  return out;
+}
 
 inline double now_seconds()
 {
