@@ -3,7 +3,7 @@
 # test suite through ctest; with DS_SANITIZERS=1, then builds the tests again at -O1 under
 # AddressSanitizer and UndefinedBehaviorSanitizer (a second tree, build-asan/) and runs them
 # there: any report fails. That second run is off by default: on two cores its build alone takes
-# longer than the first stage (about 2.4 times the compile time of a Release test), which would
+# longer than the first stage (2.4 to 3.6 times the compile time of a Release test), which would
 # take CI past its 90 minutes.
 #
 # Environment: DS_JOBS        parallel jobs (default 2)
