@@ -20,6 +20,7 @@
 // a exp(-h^2 / (2 w^2)) (bump_predicted); seconds: the edits alone.
 #include "example_clouds.h"
 #include "example_images.h"
+#include "example_rays.h"
 #include "example_support.h"
 
 #include <DeformableSurface/intelligent_flow.h>
@@ -54,29 +55,13 @@ using VD = Mesh::Vertex_index;
 namespace {
 
 // the signed distance along the unit vector n from c to the nearest crossing of the line c + l n
-// with the faces of m (Moller-Trumbore); NaN if none
+// with the faces of m; NaN if none
 double crossing_along(const Mesh& m, const Point& c, const Vector& n)
 {
   double best = std::numeric_limits<double>::quiet_NaN();
-  for(auto f : m.faces()) {
-    const auto h = m.halfedge(f);
-    const Point a = m.point(m.source(h)), b = m.point(m.target(h)), d = m.point(m.target(m.next(h)));
-    const Vector e1 = b - a, e2 = d - a, p = CGAL::cross_product(n, e2);
-    const double det = e1 * p;
-    if(std::abs(det) < 1e-300)
-      continue;
-    const Vector s = c - a;
-    const double u = (s * p) / det;
-    if(u < 0 || u > 1)
-      continue;
-    const Vector q = CGAL::cross_product(s, e1);
-    const double v = (n * q) / det;
-    if(v < 0 || u + v > 1)
-      continue;
-    const double l = (e2 * q) / det;
+  for(double l : ds_example::line_crossings(m, c, n))
     if(!(std::abs(l) >= std::abs(best)))
       best = l;
-  }
   return best;
 }
 
@@ -95,24 +80,10 @@ VD extreme_vertex(const Mesh& m, const Vector& direction)
 // the distance down from `p` (along -z) to the first crossing with the faces of m; NaN if none
 double crossing_from_above(const Mesh& m, const Point& p)
 {
-  double best = std::numeric_limits<double>::quiet_NaN();
-  const Vector down(0, 0, -1);
-  for(auto f : m.faces()) {
-    const auto h = m.halfedge(f);
-    const Point a = m.point(m.source(h)), b = m.point(m.target(h)), d = m.point(m.target(m.next(h)));
-    const Vector e1 = b - a, e2 = d - a, q = CGAL::cross_product(down, e2);
-    const double det = e1 * q;
-    if(std::abs(det) < 1e-300)
-      continue;
-    const Vector s = p - a;
-    const double u = (s * q) / det;
-    const Vector r = CGAL::cross_product(s, e1);
-    const double v = (down * r) / det;
-    const double l = (e2 * r) / det;
-    if(u >= 0 && v >= 0 && u + v <= 1 && l >= 0 && !(l >= best))
-      best = l;
-  }
-  return best;
+  for(double l : ds_example::line_crossings(m, p, Vector(0, 0, -1)))
+    if(l >= 0)
+      return l;
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 // the arc of the circle through a, apex and b, from a through apex to b, in `n` pieces

@@ -15,6 +15,7 @@
 #include <CGAL/boost/graph/helpers.h>
 
 #include "test_helpers.h"
+#include "../../examples/DeformableSurface/example_rays.h"
 
 #include <algorithm>
 #include <cmath>
@@ -44,31 +45,14 @@ Mesh unit_sphere()
   return m;
 }
 
-// the intersections of the ray from `o` along the unit vector `d` with the faces of `m`
-// (Moller-Trumbore), as distances from `o`, in increasing order
+// the intersections of the ray from `o` along the unit vector `d` with the faces of `m`, as
+// distances from `o`, in increasing order
 std::vector<double> ray_crossings(const Mesh& m, const P3& o, const V3& d)
 {
   std::vector<double> out;
-  for(auto f : m.faces()) {
-    const auto h = m.halfedge(f);
-    const P3 a = m.point(m.source(h)), b = m.point(m.target(h)), c = m.point(m.target(m.next(h)));
-    const V3 e1 = b - a, e2 = c - a, p = CGAL::cross_product(d, e2);
-    const double det = e1 * p;
-    if(std::abs(det) < 1e-300)
-      continue;
-    const V3 s = o - a;
-    const double u = (s * p) / det;
-    if(u < 0 || u > 1)
-      continue;
-    const V3 q = CGAL::cross_product(s, e1);
-    const double v = (d * q) / det;
-    if(v < 0 || u + v > 1)
-      continue;
-    const double l = (e2 * q) / det;
+  for(double l : ds_example::line_crossings(m, o, d))
     if(l > 0)
       out.push_back(l);
-  }
-  std::sort(out.begin(), out.end());
   return out;
 }
 
