@@ -9,6 +9,7 @@
 #include <DeformableSurface/internal/parallel.h>
 #include <DeformableSurface/named_parameters.h>
 
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Euclidean_distance.h>
 #include <CGAL/Fuzzy_iso_box.h>
 #include <CGAL/Kd_tree.h>
@@ -474,22 +475,19 @@ public:
   /// Marks (or unmarks) point `i`.
   void set_visited(size_type i, bool visited = true)
   {
-    visited_[i].store(visited ? 1 : 0, std::memory_order_relaxed);
+    const bool was = visited_[i].exchange(visited ? 1 : 0, std::memory_order_relaxed) != 0;
+    if(was != visited)
+      visited_count_ = visited ? visited_count_ + 1 : visited_count_ - 1;
   }
   /// Unmarks every point.
   void reset_visited()
   {
     for(std::size_t i = 0; i < size(); ++i)
       visited_[i].store(0, std::memory_order_relaxed);
+    visited_count_ = 0;
   }
-  /// The number of visited points (counted: linear time).
-  std::size_t number_of_visited() const
-  {
-    std::size_t c = 0;
-    for(std::size_t i = 0; i < size(); ++i)
-      c += is_visited(i) ? 1 : 0;
-    return c;
-  }
+  /// The number of visited points (kept up to date by the marks: constant time).
+  std::size_t number_of_visited() const { return visited_count_; }
 
   /*!
     Marks visited every data point within distance `d` of a face of `faces` (triangles of `tm`)
@@ -519,20 +517,59 @@ public:
     using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
     const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                       get_const_property_map(CGAL::vertex_point, tm));
-    std::vector<face_descriptor> fs(std::begin(faces), std::end(faces));
+    // faces that lie close together share one box query: a tree walk per group of faces instead of
+    // one per face, with the same points marked. The groups are the faces whose centroids fall in
+    // one cell of a grid twice as fine as the largest face (at most 8 faces a group)
+    using Triangle_3 = typename GeomTraits::Triangle_3;
+    struct Group
+    {
+      CGAL::Bbox_3 box;
+      std::size_t begin, end; // in triangles
+    };
+    std::vector<Triangle_3> triangles;
+    for(face_descriptor f : faces) {
+      const auto h = halfedge(f, tm);
+      triangles.emplace_back(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)));
+    }
+    double cell = 0;
+    for(const Triangle_3& t : triangles) {
+      const CGAL::Bbox_3 b = t.bbox();
+      cell = (std::max)({cell, b.xmax() - b.xmin(), b.ymax() - b.ymin(), b.zmax() - b.zmin()});
+    }
+    std::vector<std::pair<std::array<std::int64_t, 3>, std::size_t> > keyed;
+    keyed.reserve(triangles.size());
+    for(std::size_t i = 0; i < triangles.size(); ++i) {
+      const Point_3 c = CGAL::centroid(triangles[i].vertex(0), triangles[i].vertex(1), triangles[i].vertex(2));
+      auto key = [&](const FT& x) { return cell > 0 ? static_cast<std::int64_t>(std::floor(CGAL::to_double(x) / (2 * cell))) : 0; };
+      keyed.push_back({{key(c.x()), key(c.y()), key(c.z())}, i});
+    }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<Triangle_3> grouped;
+    grouped.reserve(triangles.size());
+    std::vector<Group> groups;
+    constexpr std::size_t max_group = 8;
+    for(std::size_t i = 0; i < keyed.size(); ++i) {
+      const Triangle_3& t = triangles[keyed[i].second];
+      if(i > 0 && keyed[i].first == keyed[i - 1].first && groups.back().end - groups.back().begin < max_group) {
+        groups.back().box += t.bbox();
+        ++groups.back().end;
+      } else
+        groups.push_back(Group{t.bbox(), grouped.size(), grouped.size() + 1});
+      grouped.push_back(t);
+    }
+    std::vector<CGAL::Bbox_3> boxes;
+    boxes.reserve(grouped.size());
+    for(const Triangle_3& t : grouped)
+      boxes.push_back(t.bbox());
     const FT d2 = d * d;
+    const double dd = CGAL::to_double(d);
     const auto squared_distance = GeomTraits().compute_squared_distance_3_object();
     std::atomic<std::size_t> newly{0};
-    internal::parallel_for<ConcurrencyTag>(fs.size(), [&](std::size_t fi) {
-      const auto h = halfedge(fs[fi], tm);
-      const Point_3& a = get(vpm, source(h, tm));
-      const Point_3& b = get(vpm, target(h, tm));
-      const Point_3& c = get(vpm, target(next(h, tm), tm));
-      const typename GeomTraits::Triangle_3 t(a, b, c);
-      const auto bb = t.bbox();
-      const Point_3 lo(bb.xmin() - d, bb.ymin() - d, bb.zmin() - d);
-      const Point_3 hi(bb.xmax() + d, bb.ymax() + d, bb.zmax() + d);
-      thread_local std::vector<std::size_t> slots; // one buffer per thread, not one allocation per face
+    internal::parallel_for<ConcurrencyTag>(groups.size(), [&](std::size_t gi) {
+      const Group& g = groups[gi];
+      const Point_3 lo(g.box.xmin() - dd, g.box.ymin() - dd, g.box.zmin() - dd);
+      const Point_3 hi(g.box.xmax() + dd, g.box.ymax() + dd, g.box.zmax() + dd);
+      thread_local std::vector<std::size_t> slots; // one buffer per thread, not one allocation per group
       slots.clear();
       slots_in_box(lo, hi, slots);
       std::size_t local = 0;
@@ -540,14 +577,24 @@ public:
         const std::size_t i = input_of_[j];
         if(is_visited(i))
           continue;
-        if(squared_distance(points_[j], t) <= d2) {
-          std::uint8_t expected = 0;
-          if(visited_[i].compare_exchange_strong(expected, 1, std::memory_order_relaxed))
-            ++local;
+        const Point_3& p = points_[j];
+        const double px = CGAL::to_double(p.x()), py = CGAL::to_double(p.y()), pz = CGAL::to_double(p.z());
+        for(std::size_t ti = g.begin; ti < g.end; ++ti) {
+          const CGAL::Bbox_3& b = boxes[ti]; // (the exact distance only where the box is near)
+          if(px < b.xmin() - dd || px > b.xmax() + dd || py < b.ymin() - dd || py > b.ymax() + dd || pz < b.zmin() - dd ||
+             pz > b.zmax() + dd)
+            continue;
+          if(squared_distance(p, grouped[ti]) <= d2) {
+            std::uint8_t expected = 0;
+            if(visited_[i].compare_exchange_strong(expected, 1, std::memory_order_relaxed))
+              ++local;
+            break;
+          }
         }
       }
       newly.fetch_add(local, std::memory_order_relaxed);
     });
+    visited_count_ += newly.load();
     return newly.load();
   }
 
@@ -621,6 +668,7 @@ private:
   std::vector<Vector_3> normals_;        // in input order
   std::size_t k_ = 5;
   std::unique_ptr<std::atomic<std::uint8_t>[]> visited_;
+  std::size_t visited_count_ = 0;        // the points marked in visited_
   std::unique_ptr<Tree> tree_;
 };
 

@@ -829,9 +829,12 @@ private:
   {
     if(finished_)
       return false;
-    if(count_active() == 0)
+    std::size_t active = count_active();
+    if(active == 0) {
       demote_lone_non_manifold();
-    if(count_active() == 0 && !post_stitch() && !start_seeds()) {
+      active = count_active();
+    }
+    if(active == 0 && !post_stitch() && !start_seeds()) {
       close_small_loops();
       finished_ = true;
       update_status(count_topology);
@@ -839,6 +842,8 @@ private:
       return false;
     }
     ++status_.iterations;
+    if(active == 0) // a stitch or a new seed: fronts that count_active() has not seen
+      collect_front();
     grow();
     relax();
     detect_collisions();
@@ -871,9 +876,9 @@ private:
     return front_.size();
   }
 
+  // (front_ as collect_front() left it)
   void grow()
   {
-    collect_front();
     const std::size_t n = front_.size();
     std::vector<Point_3> target_point(n);
     std::vector<unsigned char> stalled(n, 0);
@@ -1046,11 +1051,14 @@ private:
     collect_front();
     collect_region(region);
     std::vector<vertex_descriptor> vs;
+    bool activated = false;
     for(face_descriptor f : region)
       for(vertex_descriptor v : vertices_around_face(halfedge(f, tm_), tm_)) {
         const bool border = is_border_vertex(v);
-        if(border && front_state(v) == Front_state::INTERIOR)
+        if(border && front_state(v) == Front_state::INTERIOR) {
           set_state(v, Front_state::ACTIVE); // an interior vertex that a collapse moved onto the front
+          activated = true;
+        }
         if(!(front_state(v) != Front_state::ACTIVE && border))
           vs.push_back(v);
       }
@@ -1069,6 +1077,8 @@ private:
           band.push_back(f);
     remove_repeated(band);
     field_.mark_visited_near(band, tm_, FT(visited_));
+    if(activated) // (front_ is the front of the relaxed mesh for the collision search)
+      collect_front();
   }
 
   // ---------------------------------------------------------------- collisions and stitching
@@ -1080,10 +1090,10 @@ private:
         all_vertices_.insert(pos(v), v);
   }
 
-  // whether b can be welded to a: a boundary vertex of another part of the front, on the same sheet
-  bool weldable(halfedge_descriptor ha, vertex_descriptor b, const Vector_3& na, double max_distance) const
+  // the tests of weldable() that only read the mesh (no shared marks, so several threads may run
+  // them at once) and are cheap: a pair that fails them cannot be welded
+  bool may_weld(halfedge_descriptor ha, vertex_descriptor b, const Vector_3& na, double max_distance) const
   {
-    // the cheap tests first: this runs for every pair of nearby boundary vertices
     const vertex_descriptor a = target(ha, tm_);
     if(b == a)
       return false;
@@ -1105,8 +1115,17 @@ private:
       return false;
     // fronts that meet are far apart in the mesh: vertices a few edges apart are one front (or the
     // two sides of a seam), and welding them would add a spurious handle
-    if(near_along_front(ha, b, 3))
+    return !near_along_front(ha, b, 3);
+  }
+
+  // whether b can be welded to a: a boundary vertex of another part of the front, on the same sheet
+  bool weldable(halfedge_descriptor ha, vertex_descriptor b, const Vector_3& na, double max_distance) const
+  {
+    // the cheap tests first: this runs for every pair of nearby boundary vertices
+    if(!may_weld(ha, b, na, max_distance))
       return false;
+    const vertex_descriptor a = target(ha, tm_);
+    const halfedge_descriptor hb = border_in(b);
     // one search: vertices a few edges apart are one front (or the two sides of a seam); and a weld
     // between two boundary loops of one component adds a handle: only fronts that met around a
     // tunnel of the object (far apart in the mesh) make one; fronts crawling through a crease of
@@ -1191,19 +1210,81 @@ private:
     return c;
   }
 
+  // whether find_collision(ha) may find something: the necessary conditions that only read the
+  // mesh, so that all active vertices are screened in parallel (most find nothing at a step)
+  bool may_collide(halfedge_descriptor ha) const
+  {
+    const vertex_descriptor a = target(ha, tm_);
+    const Vector_3 na = vertex_normal(a);
+    const double reach = collision_ + max_len_;
+    thread_local std::vector<vertex_descriptor> near;
+    near.clear();
+    all_vertices_.for_each_near(pos(a), reach, [&](vertex_descriptor b, double) { near.push_back(b); });
+    // a vertex or an edge hit welds to b (an edge hit also to the edge's other end)
+    for(vertex_descriptor b : near)
+      if(may_weld(ha, b, na, reach))
+        return true;
+    // a face hit: an interior face near a, not one of a's one-ring (as face_collision()); each
+    // face once
+    thread_local std::vector<face_descriptor> fs;
+    fs.clear();
+    for(vertex_descriptor w : near)
+      for(face_descriptor f : faces_around_target(halfedge(w, tm_), tm_))
+        if(f != boost::graph_traits<TriangleMesh>::null_face())
+          fs.push_back(f);
+    std::sort(fs.begin(), fs.end());
+    fs.erase(std::unique(fs.begin(), fs.end()), fs.end());
+    thread_local std::vector<vertex_descriptor> one_ring;
+    one_ring.assign(1, a);
+    for(vertex_descriptor x : vertices_around_target(halfedge(a, tm_), tm_))
+      one_ring.push_back(x);
+    const double reach2 = CGAL::square(0.5 * collision_);
+    const Point_3& pa = pos(a);
+    auto within = [&](const Point_3& s) { return CGAL::to_double(CGAL::squared_distance(s, pa)) <= reach2; };
+    for(face_descriptor f : fs) {
+      const halfedge_descriptor h = halfedge(f, tm_);
+      const halfedge_descriptor hs[3] = {h, next(h, tm_), prev(h, tm_)};
+      bool interior = true;
+      for(halfedge_descriptor g : hs)
+        interior = interior && !is_border(opposite(g, tm_), tm_);
+      if(!interior)
+        continue;
+      const Point_3& p = pos(source(h, tm_));
+      const Point_3& q = pos(target(h, tm_));
+      const Point_3& r = pos(target(next(h, tm_), tm_));
+      if(!(within(p) || within(q) || within(r) || within(CGAL::midpoint(p, q)) || within(CGAL::midpoint(q, r)) ||
+           within(CGAL::midpoint(r, p)) || within(CGAL::centroid(p, q, r))))
+        continue;
+      bool touches_a = false;
+      for(halfedge_descriptor g : hs)
+        touches_a = touches_a || std::find(one_ring.begin(), one_ring.end(), target(g, tm_)) != one_ring.end();
+      if(!touches_a)
+        return true;
+    }
+    return false;
+  }
+
   void detect_collisions()
   {
     rebuild_vertex_grid();
-    collect_front();
-    // one by one: each weld changes the mesh, and so what the next vertices meet
-    std::vector<vertex_descriptor> actives;
+    all_vertices_.prepare();
+    std::vector<vertex_descriptor> actives; // (front_ as relax() left it)
     for(halfedge_descriptor h : front_)
       actives.push_back(target(h, tm_));
-    for(vertex_descriptor a : actives) {
+    // screened in parallel; then one by one: each weld changes the mesh, and so what the next
+    // vertices meet (after the first change, the screening is stale: every vertex is searched)
+    std::vector<unsigned char> maybe(actives.size(), 1);
+    internal::parallel_for<ConcurrencyTag>(actives.size(), [&](std::size_t i) { maybe[i] = may_collide(front_[i]) ? 1 : 0; });
+    bool changed = false;
+    for(std::size_t i = 0; i < actives.size(); ++i) {
+      const vertex_descriptor a = actives[i];
       const halfedge_descriptor ha = border_in(a);
       if(ha == boost::graph_traits<TriangleMesh>::null_halfedge() || front_state(a) != Front_state::ACTIVE)
         continue; // welded or zipped into the interior meanwhile
+      if(!changed && !maybe[i])
+        continue;
       const Collision c = find_collision(ha);
+      changed = changed || c.hit != Hit::NONE;
       if(c.hit == Hit::VERTEX || c.hit == Hit::EDGE) {
         ++status_.collisions;
         vertex_descriptor b = c.b;
@@ -1229,7 +1310,9 @@ private:
       }
     }
     // a front that shrinks keeps its density: short edges between active vertices are collapsed
-    collect_front();
+    if(changed)
+      collect_front();
+    bool collapsed = false;
     for(halfedge_descriptor h : front_) {
       const vertex_descriptor u = source(h, tm_), v = target(h, tm_);
       if(is_dead(u) || is_dead(v))
@@ -1243,9 +1326,11 @@ private:
       const vertex_descriptor w = CGAL::Euler::collapse_edge(edge(h, tm_), tm_);
       dead_.push_back(w == u ? v : u);
       set_pos(w, mid);
+      collapsed = true;
     }
     // fronts that close sharp notches (ears) and small loops
-    collect_front();
+    if(collapsed)
+      collect_front();
     std::vector<vertex_descriptor> ears;
     for(halfedge_descriptor h : front_)
       ears.push_back(target(h, tm_));

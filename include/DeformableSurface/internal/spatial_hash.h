@@ -38,6 +38,13 @@ public:
 
   std::size_t size() const { return entries_.size(); }
 
+  // Sorts the elements into their cells now, so that queries from several threads only read.
+  void prepare() const
+  {
+    if(!bucketed_up_to_date_)
+      bucket();
+  }
+
   // Calls `f(id, squared_distance)` for every element within distance `r` of `q` (the first query
   // after an insertion sorts the elements into their cells: not from several threads at once).
   template <class Point, class Function>
