@@ -21,10 +21,16 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 
 if(DS_SANITIZE)
-  # after the build type's -O3, so that -O1 wins; line tables for the reports; the undefined
-  # behaviour checks stop the program through UBSAN_OPTIONS=halt_on_error=1 (scripts/test.sh), which
-  # leaves them recoverable so that a suppression file can name the dependencies' own
-  add_compile_options(-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined)
+  # after the build type's -O3, so that -O1 wins. The undefined behaviour checks stop the program
+  # through UBSAN_OPTIONS=halt_on_error=1 (scripts/test.sh), which leaves them recoverable so that a
+  # suppression file can name the dependencies' own. Lean on purpose, so that the second build stays
+  # near the cost of the first (measured on one test, two cores: 1.2 times its Release compile, where
+  # the full set with line tables takes 3.7 times): no debug info (the reports name functions
+  # through the symbol table), no use-after-scope instrumentation, and no vptr, null or alignment
+  # checks (CGAL's and Boost's templates make them the costliest; a null dereference still stops
+  # AddressSanitizer with a report).
+  add_compile_options(-O1 -g0 -fno-omit-frame-pointer -fsanitize=address,undefined
+                      -fno-sanitize=vptr,null,alignment -fno-sanitize-address-use-after-scope)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

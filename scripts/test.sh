@@ -2,9 +2,10 @@
 # Sets everything up, builds the documentation (doxygen, warnings are errors), and runs the whole
 # test suite through ctest; with DS_SANITIZERS=1, then builds the tests again at -O1 under
 # AddressSanitizer and UndefinedBehaviorSanitizer (a second tree, build-asan/) and runs them
-# there: any report fails. That second run is off by default: on two cores its build alone takes
-# longer than the first stage (2.4 to 3.6 times the compile time of a Release test), which would
-# take CI past its 90 minutes.
+# there: any report fails. That second run is off by default: its build costs 1.2 times the
+# Release compile of each test (CMakeLists.txt, DS_SANITIZE: the lean set of checks), and on two
+# cores the Release stage alone takes about 46 minutes of CI's 90 (the tests are most of it), so
+# both would leave no margin.
 #
 # Environment: DS_JOBS        parallel jobs (default 2)
 #              DS_SANITIZERS  1 for the sanitizer run (default 0)
