@@ -67,7 +67,6 @@
 // share of triangles whose smallest angle is below 20 degrees; what the soup repair did (polygons
 // removed, non-manifold edges cut, vertices duplicated).
 #include "../../examples/DeformableSurface/example_clouds.h"
-#include "../../examples/DeformableSurface/example_clouds.h"
 #include "../../examples/DeformableSurface/example_support.h"
 #include "bench_reconstruction_methods.h"
 #include "bench_support.h"
