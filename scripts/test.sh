@@ -2,10 +2,10 @@
 # Sets everything up, builds the documentation (doxygen, warnings are errors), and runs the whole
 # test suite through ctest; with DS_SANITIZERS=1, then builds the tests again at -O1 under
 # AddressSanitizer and UndefinedBehaviorSanitizer (a second tree, build-asan/) and runs them
-# there: any report fails. That second run is off by default: its build costs 1.2 times the
-# Release compile of each test (CMakeLists.txt, DS_SANITIZE: the lean set of checks), and on two
-# cores the Release stage alone takes about 46 minutes of CI's 90 (the tests are most of it), so
-# both would leave no margin.
+# there: any report fails. That second run is off by default. Measured on a clean clone, two cores:
+# the Release stage takes 45 minutes and the sanitizer stage 33 more (its build about 1.2 times the
+# Release compile of each test: CMakeLists.txt, DS_SANITIZE, the lean set of checks), 78 of CI's
+# 90 minutes, which is no margin.
 #
 # Environment: DS_JOBS        parallel jobs (default 2)
 #              DS_SANITIZERS  1 for the sanitizer run (default 0)
